@@ -1,0 +1,255 @@
+// The app core: owns the canvas and its GL context, the frame loop (render on demand), resize,
+// context loss and restore, the current model, and off-screen screenshots. No UI here: the UI
+// and the embed API drive it through the store and the methods below.
+
+import { createContext, rendererName } from './gl/context';
+import { Renderer } from './render/renderer';
+import { GpuModel, decodeImages } from './render/gpu-model';
+import { OrbitCamera } from './scene/camera';
+import { OrbitControls } from './scene/orbit';
+import { homeCamera } from './scene/framing';
+import { ParamStore } from './params/store';
+import { num } from './params/schema';
+import type { Asset } from './gltf/asset';
+import { loadModel, type ModelSource } from './gltf/load';
+import { readPixelsToPng } from './render/screenshot';
+
+export type AppState = 'loading' | 'ready' | 'error';
+
+export interface AppInfo {
+  renderer: string;
+  triangles: number;
+  drawCalls: number;
+  width: number;
+  height: number;
+  lastError: string | null;
+  warnings: string[];
+  model: string | null;
+  framesDrawn: number;
+  programs: number;
+  contextLost: boolean;
+}
+
+export interface AppOptions {
+  antialias: boolean;
+  maxPixelRatio: number;
+  zoom: boolean;
+  /** Fixed drawing-buffer size (benchmark, tests); otherwise the canvas' CSS size × DPR. */
+  fixedSize?: { width: number; height: number };
+  onState?: (state: AppState, detail?: string) => void;
+  onProgress?: (fraction: number, label: string) => void;
+  onWarnings?: (warnings: string[]) => void;
+}
+
+export class App {
+  readonly camera = new OrbitCamera();
+  readonly gl: WebGL2RenderingContext;
+  renderer: Renderer;
+  private controls: OrbitControls;
+  private gpuModel: GpuModel | null = null;
+  private images: (ImageBitmap | null)[] = [];
+  private asset: Asset | null = null;
+  private scheduled = 0;
+  private visible = true;
+  private onScreen = true;
+  private lost = false;
+  private lastTime = 0;
+  private loadQueue: Promise<unknown> = Promise.resolve();
+  private disposers: (() => void)[] = [];
+  private stats = { drawCalls: 0, triangles: 0 };
+  framesDrawn = 0;
+  lastError: string | null = null;
+  /** Resolves after the next frame has been drawn (tests, screenshots, load()). */
+  private frameWaiters: (() => void)[] = [];
+
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    readonly store: ParamStore,
+    private options: AppOptions,
+  ) {
+    this.gl = createContext(canvas, { antialias: options.antialias, alpha: false });
+    this.renderer = new Renderer(this.gl);
+    this.controls = new OrbitControls(canvas, this.camera, { zoom: options.zoom, onChange: () => this.requestRender() });
+    this.disposers.push(store.subscribe(() => this.requestRender()));
+    this.watchVisibility();
+    this.watchSize();
+    this.watchContext();
+  }
+
+  get modelName(): string | null {
+    return this.asset?.name ?? null;
+  }
+
+  get warnings(): string[] {
+    return this.asset?.warnings ?? [];
+  }
+
+  /**
+   * Loads a model; resolves once it is on screen. On failure the previous model stays, the
+   * error is reported through onState('error') and the promise rejects with the same error.
+   * Loads run one after another in call order.
+   */
+  load(source: ModelSource): Promise<void> {
+    const run = async (): Promise<void> => {
+      this.options.onState?.('loading');
+      try {
+        const asset = await loadModel(source, { onProgress: this.options.onProgress });
+        const images = await decodeImages(asset);
+        if (this.lost) throw new Error('the WebGL context is lost; the model will be shown when it is restored');
+        const next = new GpuModel(this.gl, asset, images);
+        this.renderer.warmUp(next, this.store.peek());
+        this.gpuModel?.dispose();
+        this.gpuModel = next;
+        this.asset = asset;
+        this.images = images;
+        this.lastError = null;
+        this.camera.setHome(homeCamera(asset));
+        await this.nextFrame();
+        this.options.onWarnings?.(asset.warnings);
+        this.options.onState?.('ready');
+      } catch (e) {
+        const message = e instanceof Error ? e.message : String(e);
+        this.lastError = message;
+        this.options.onState?.('error', message);
+        this.requestRender();
+        throw e;
+      }
+    };
+    const p = this.loadQueue.then(run, run);
+    this.loadQueue = p.catch(() => undefined);
+    return p;
+  }
+
+  requestRender(): void {
+    if (this.scheduled || this.lost) return;
+    if (!this.visible || !this.onScreen) return; // resumed by the visibility watchers
+    this.scheduled = requestAnimationFrame((t) => this.frame(t));
+  }
+
+  /** Resolves after the next drawn frame (forces one). */
+  nextFrame(): Promise<void> {
+    return new Promise((resolve) => {
+      this.frameWaiters.push(resolve);
+      if (!this.visible || !this.onScreen) this.drawNow();
+      else this.requestRender();
+    });
+  }
+
+  private frame(time: number): void {
+    this.scheduled = 0;
+    const dt = this.lastTime ? Math.min(0.1, (time - this.lastTime) / 1000) : 0;
+    this.lastTime = time;
+    const spin = num(this.store.peek(), 'autorotate');
+    if (spin !== 0 && dt > 0) this.camera.rotate(spin * dt, 0);
+    this.drawNow();
+    if (spin !== 0) this.requestRender();
+    else this.lastTime = 0;
+  }
+
+  /** Draws one frame synchronously into the canvas. */
+  drawNow(): void {
+    if (this.lost) return;
+    this.resize();
+    this.stats = this.renderer.render(this.gpuModel, this.camera, this.store.peek(), this.canvas.width, this.canvas.height);
+    this.framesDrawn++;
+    const waiters = this.frameWaiters;
+    this.frameWaiters = [];
+    for (const w of waiters) w();
+  }
+
+  /** PNG of the current view rendered off-screen at `scale` × the canvas size. */
+  async screenshot(scale = 1): Promise<Blob> {
+    const w = Math.round(this.canvas.width * scale);
+    const h = Math.round(this.canvas.height * scale);
+    return readPixelsToPng(this.gl, w, h, (width, height) => {
+      this.renderer.render(this.gpuModel, this.camera, this.store.peek(), width, height);
+    });
+  }
+
+  info(): AppInfo {
+    return {
+      renderer: this.lost ? 'context lost' : rendererName(this.gl),
+      triangles: this.stats.triangles,
+      drawCalls: this.stats.drawCalls,
+      width: this.canvas.width,
+      height: this.canvas.height,
+      lastError: this.lastError ?? this.renderer.shaderError,
+      warnings: [...this.warnings],
+      model: this.modelName,
+      framesDrawn: this.framesDrawn,
+      programs: this.renderer.programs.size,
+      contextLost: this.lost,
+    };
+  }
+
+  private resize(): void {
+    const fixed = this.options.fixedSize;
+    let w: number;
+    let h: number;
+    if (fixed) {
+      w = fixed.width;
+      h = fixed.height;
+    } else {
+      const dpr = Math.min(window.devicePixelRatio || 1, this.options.maxPixelRatio);
+      w = Math.max(1, Math.round(this.canvas.clientWidth * dpr));
+      h = Math.max(1, Math.round(this.canvas.clientHeight * dpr));
+    }
+    if (this.canvas.width !== w) this.canvas.width = w;
+    if (this.canvas.height !== h) this.canvas.height = h;
+  }
+
+  private watchSize(): void {
+    if (typeof ResizeObserver === 'undefined') return;
+    const ro = new ResizeObserver(() => this.requestRender());
+    ro.observe(this.canvas);
+    this.disposers.push(() => ro.disconnect());
+  }
+
+  /** Pause while the tab is hidden or the canvas is scrolled out of view (idle embeds). */
+  private watchVisibility(): void {
+    const onVisibility = (): void => {
+      this.visible = document.visibilityState !== 'hidden';
+      if (this.visible) this.requestRender();
+    };
+    document.addEventListener('visibilitychange', onVisibility);
+    this.disposers.push(() => document.removeEventListener('visibilitychange', onVisibility));
+    if (typeof IntersectionObserver !== 'undefined') {
+      const io = new IntersectionObserver((entries) => {
+        this.onScreen = entries[entries.length - 1].isIntersecting;
+        if (this.onScreen) this.requestRender();
+      });
+      io.observe(this.canvas);
+      this.disposers.push(() => io.disconnect());
+    }
+  }
+
+  private watchContext(): void {
+    const onLost = (e: Event): void => {
+      e.preventDefault(); // allows the browser to restore the context
+      this.lost = true;
+      if (this.scheduled) cancelAnimationFrame(this.scheduled);
+      this.scheduled = 0;
+      this.gpuModel = null; // its GL handles died with the context
+    };
+    const onRestored = (): void => {
+      this.lost = false;
+      this.renderer = new Renderer(this.gl);
+      if (this.asset) this.gpuModel = new GpuModel(this.gl, this.asset, this.images);
+      this.requestRender();
+    };
+    this.canvas.addEventListener('webglcontextlost', onLost);
+    this.canvas.addEventListener('webglcontextrestored', onRestored);
+    this.disposers.push(() => {
+      this.canvas.removeEventListener('webglcontextlost', onLost);
+      this.canvas.removeEventListener('webglcontextrestored', onRestored);
+    });
+  }
+
+  dispose(): void {
+    if (this.scheduled) cancelAnimationFrame(this.scheduled);
+    for (const d of this.disposers) d();
+    this.controls.dispose();
+    this.gpuModel?.dispose();
+    this.renderer.dispose();
+  }
+}

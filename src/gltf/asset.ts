@@ -1,0 +1,119 @@
+// The CPU-side model: what the loader produces and the renderer uploads.
+// It never touches GL, so it can be built and tested in Node and re-uploaded
+// after a WebGL context loss.
+
+export type Vec2 = [number, number];
+export type Vec3 = [number, number, number];
+export type Vec4 = [number, number, number, number];
+
+/** glTF sampler values (GL enums as numbers, glTF defaults filled in). */
+export interface SamplerDesc {
+  magFilter: number; // 9728 NEAREST | 9729 LINEAR
+  minFilter: number; // 9728..9987
+  wrapS: number; // 33071 CLAMP | 33648 MIRRORED | 10497 REPEAT
+  wrapT: number;
+}
+
+/** KHR_texture_transform, already resolved to the values the shader needs. */
+export interface UvTransform {
+  offset: Vec2;
+  rotation: number; // radians
+  scale: Vec2;
+}
+
+export interface TextureRef {
+  image: number; // index into Asset.images
+  texCoord: number; // 0 or 1
+  sampler: SamplerDesc;
+  transform: UvTransform | null;
+}
+
+export type AlphaMode = 'OPAQUE' | 'MASK' | 'BLEND';
+
+export interface MaterialDesc {
+  name: string;
+  baseColorFactor: Vec4; // linear
+  baseColorTexture: TextureRef | null; // sRGB
+  metallicFactor: number;
+  roughnessFactor: number;
+  metallicRoughnessTexture: TextureRef | null; // linear, G = roughness, B = metallic
+  normalTexture: TextureRef | null;
+  normalScale: number;
+  occlusionTexture: TextureRef | null; // R channel
+  occlusionStrength: number;
+  emissiveFactor: Vec3; // linear
+  emissiveTexture: TextureRef | null; // sRGB
+  emissiveStrength: number; // KHR_materials_emissive_strength, 1 if absent
+  alphaMode: AlphaMode;
+  alphaCutoff: number;
+  doubleSided: boolean;
+}
+
+/** An encoded image (PNG/JPEG/WebP bytes); the renderer decodes it. */
+export interface ImageDesc {
+  name: string; // uri or "image N", for error messages
+  mimeType: string;
+  bytes: Uint8Array;
+}
+
+/**
+ * One drawable triangle list. Positions are in the *normalised model space*:
+ * every node transform applied, then recentred on the bounding-box centre and
+ * divided by the bounding-sphere radius, so the whole model fits a unit sphere.
+ * Procedural noise lives in this space (same look on any model, any units).
+ */
+export interface PrimitiveDesc {
+  name: string;
+  positions: Float32Array; // xyz
+  normals: Float32Array; // xyz, unit; computed when the file has none
+  tangents: Float32Array | null; // xyzw (w = handedness), only from the file
+  uv0: Float32Array | null; // xy
+  uv1: Float32Array | null;
+  colors: Float32Array | null; // rgba, linear (COLOR_0, vec3 padded with a = 1)
+  indices: Uint32Array; // triangle list (strips and fans are unrolled)
+  material: number; // index into Asset.materials, -1 for the glTF default material
+}
+
+export interface Asset {
+  name: string; // file name or URL tail
+  primitives: PrimitiveDesc[];
+  materials: MaterialDesc[];
+  images: ImageDesc[];
+  /** Original bounding sphere, before normalisation (model units). */
+  bounds: { center: Vec3; radius: number };
+  triangles: number;
+  vertices: number;
+  /** Non-fatal problems, shown in the page (e.g. "2 line primitives skipped"). */
+  warnings: string[];
+}
+
+/** Error with the file it concerns, shown in the page as "file: message". */
+export class ModelError extends Error {
+  constructor(
+    readonly file: string,
+    message: string,
+    readonly code: ModelErrorCode,
+  ) {
+    super(`${file}: ${message}`);
+    this.name = 'ModelError';
+  }
+}
+
+export type ModelErrorCode =
+  | 'NOT_GLTF' // neither GLB magic nor JSON
+  | 'BAD_GLB' // wrong magic / version / chunk structure / truncated
+  | 'BAD_JSON'
+  | 'MISSING_RESOURCE' // a referenced .bin or image is not supplied / 404
+  | 'OUT_OF_BOUNDS' // accessor or bufferView beyond its buffer
+  | 'UNSUPPORTED_EXTENSION' // extensionsRequired we cannot handle
+  | 'NO_TRIANGLES'
+  | 'TOO_LARGE' // over the stated size limits
+  | 'INVALID' // any other structural problem (message says which)
+  | 'FETCH'; // network / HTTP error for ?model= URLs
+
+/** Limits stated in the README and in the error message when exceeded. */
+export const LIMITS = {
+  maxFileBytes: 512 * 1024 * 1024,
+  maxTriangles: 10_000_000,
+  maxVertices: 10_000_000,
+} as const;

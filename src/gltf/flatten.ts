@@ -1,0 +1,371 @@
+// Document → world-space triangle lists. Walks the scene graph, bakes every node transform
+// into the vertices (the renderer draws one model matrix for the whole asset), unrolls strips
+// and fans, dequantizes attributes, and computes normals the file does not provide.
+
+import type { Accessor, Document, Material, Mesh, Node, Primitive } from '@gltf-transform/core';
+import type { InstancedMesh, Visibility } from '@gltf-transform/extensions';
+import { mat3, mat4, quat } from 'gl-matrix';
+import { LIMITS, ModelError } from './asset';
+import type { PrimitiveDesc } from './asset';
+import {
+  allFinite,
+  computeNormals,
+  flipWinding,
+  resize,
+  sequentialIndices,
+  splitAtRestart,
+  toFloat32,
+  transformDirections,
+  transformPoints,
+  unrollFan,
+  unrollStrip,
+} from './geometry';
+
+const TRIANGLES = 4;
+const TRIANGLE_STRIP = 5;
+const TRIANGLE_FAN = 6;
+
+/** A mesh placed by a node: its world matrix, times each EXT_mesh_gpu_instancing instance. */
+interface Placement {
+  mesh: Mesh;
+  node: Node | null;
+  world: Float64Array;
+  instancing: InstancedMesh | null;
+  /** 1, or the number of GPU instances. */
+  count: number;
+}
+
+interface Decoded {
+  name: string;
+  label: string; // for messages: mesh "Box" primitive 1
+  positions: Float32Array;
+  normals: Float32Array | null;
+  tangents: Float32Array | null;
+  uv0: Float32Array | null;
+  uv1: Float32Array | null;
+  colors: Float32Array | null;
+  indices: Uint32Array;
+  targets: { positions: Float32Array | null; normals: Float32Array | null }[];
+}
+
+// Matrices in float64: a float32 product loses millimetres on models placed kilometres away.
+const identity = () => mat4.identity(new Float64Array(16)) as Float64Array;
+
+function isIdentity(m: ArrayLike<number>): boolean {
+  for (let i = 0; i < 16; i++) if (m[i] !== (i % 5 === 0 ? 1 : 0)) return false;
+  return true;
+}
+
+function meshLabel(doc: Document, mesh: Mesh): string {
+  const name = mesh.getName();
+  return name ? `mesh "${name}"` : `mesh ${doc.getRoot().listMeshes().indexOf(mesh)}`;
+}
+
+function primLabel(doc: Document, mesh: Mesh, prim: Primitive): string {
+  const prims = mesh.listPrimitives();
+  return prims.length > 1 ? `${meshLabel(doc, mesh)} primitive ${prims.indexOf(prim)}` : meshLabel(doc, mesh);
+}
+
+function readFloat(accessor: Accessor): Float32Array {
+  const array = accessor.getArray();
+  if (!array) return new Float32Array(accessor.getCount() * accessor.getElementSize());
+  return toFloat32(array, accessor.getComponentType(), accessor.getNormalized());
+}
+
+/** Nodes to draw from: the default scene, else every scene, else every root node. */
+function collectPlacements(doc: Document, warnings: string[]): Placement[] {
+  const root = doc.getRoot();
+  const defaultScene = root.getDefaultScene();
+  const scenes = defaultScene ? [defaultScene] : root.listScenes();
+  const roots = scenes.length ? scenes.flatMap((s) => s.listChildren()) : root.listNodes().filter((n) => !n.getParentNode());
+  const placements: Placement[] = [];
+  // Explicit stack: deep hierarchies (CAD exports) would overflow recursion.
+  const stack: [Node, Float64Array][] = roots.map((n): [Node, Float64Array] => [n, identity()]).reverse();
+  while (stack.length) {
+    const [node, parent] = stack.pop()!;
+    const visibility = node.getExtension<Visibility>('KHR_node_visibility');
+    if (visibility && visibility.getVisible() === false) continue;
+    const world = mat4.multiply(new Float64Array(16), parent, node.getMatrix()) as Float64Array;
+    const mesh = node.getMesh();
+    if (mesh) {
+      const instancing = node.getExtension<InstancedMesh>('EXT_mesh_gpu_instancing');
+      const attr = instancing && (instancing.getAttribute('TRANSLATION') ?? instancing.getAttribute('ROTATION') ?? instancing.getAttribute('SCALE'));
+      placements.push({ mesh, node, world, instancing, count: instancing ? (attr?.getCount() ?? 0) : 1 });
+    }
+    const children = node.listChildren();
+    for (let i = children.length - 1; i >= 0; i--) stack.push([children[i], world]);
+  }
+  if (placements.length === 0 && root.listMeshes().length > 0 && !root.listNodes().some((n) => n.getMesh())) {
+    // Validator-style files often have meshes but no nodes; showing them beats showing nothing.
+    const n = root.listMeshes().length;
+    warnings.push(
+      `The file places no mesh in a scene; ${n === 1 ? 'its mesh is' : `its ${n} meshes are`} shown without node transforms.`,
+    );
+    for (const mesh of root.listMeshes()) placements.push({ mesh, node: null, world: identity(), instancing: null, count: 1 });
+  }
+  return placements;
+}
+
+/** World matrix of instance i (EXT_mesh_gpu_instancing: world · T · R · S). */
+function instanceMatrix(p: Placement, i: number): Float64Array {
+  const ext = p.instancing;
+  if (!ext) return p.world;
+  const tv = [0, 0, 0];
+  const rv = [0, 0, 0, 1];
+  const sv = [1, 1, 1];
+  ext.getAttribute('TRANSLATION')?.getElement(i, tv);
+  ext.getAttribute('ROTATION')?.getElement(i, rv);
+  ext.getAttribute('SCALE')?.getElement(i, sv);
+  const local = mat4.fromRotationTranslationScale(new Float64Array(16), quat.normalize([0, 0, 0, 1], rv), tv, sv);
+  return mat4.multiply(new Float64Array(16), p.world, local) as Float64Array;
+}
+
+function isDrawable(prim: Primitive): boolean {
+  const mode = prim.getMode();
+  return (mode === TRIANGLES || mode === TRIANGLE_STRIP || mode === TRIANGLE_FAN) && !!prim.getAttribute('POSITION');
+}
+
+/** Triangle count without decoding anything, for the size limits. */
+function countTriangles(prim: Primitive): number {
+  const n = prim.getIndices()?.getCount() ?? prim.getAttribute('POSITION')!.getCount();
+  return prim.getMode() === TRIANGLES ? Math.floor(n / 3) : Math.max(0, n - 2);
+}
+
+function decode(doc: Document, file: string, mesh: Mesh, prim: Primitive, warnings: string[]): Decoded | null {
+  const label = primLabel(doc, mesh, prim);
+  const position = prim.getAttribute('POSITION')!;
+  const vertexCount = position.getCount();
+  const positions = readFloat(position);
+  if (!allFinite(positions)) throw new ModelError(file, `${label} has non-finite POSITION values (NaN or Infinity)`, 'INVALID');
+
+  const attr = (semantic: string, size: number): Float32Array | null => {
+    const a = prim.getAttribute(semantic);
+    if (!a) return null;
+    if (a.getCount() !== vertexCount) {
+      throw new ModelError(file, `${semantic} of ${label} has ${a.getCount()} values but POSITION has ${vertexCount}`, 'INVALID');
+    }
+    return resize(readFloat(a), a.getElementSize(), size, 1);
+  };
+
+  const indexAccessor = prim.getIndices();
+  let raw = indexAccessor ? new Uint32Array(indexAccessor.getArray() ?? new Uint32Array(indexAccessor.getCount())) : sequentialIndices(vertexCount);
+  const mode = prim.getMode();
+  const restartExt = doc.getRoot().listExtensionsUsed().some((e) => e.extensionName === 'KHR_mesh_primitive_restart');
+  // Restart values are only meaningful for strips/fans under KHR_mesh_primitive_restart.
+  const restart =
+    indexAccessor && restartExt && mode !== TRIANGLES ? 2 ** (8 * indexAccessor.getComponentSize()) - 1 : null;
+  for (let i = 0; i < raw.length; i++) {
+    const v = raw[i];
+    if (v >= vertexCount && v !== restart) {
+      const restartNote =
+        indexAccessor && v === 2 ** (8 * indexAccessor.getComponentSize()) - 1 ? ' (the primitive-restart value, which glTF does not allow here)' : '';
+      throw new ModelError(
+        file,
+        `indices of ${label} contain ${v}${restartNote} at position ${i}, but it has only ${vertexCount} vertices`,
+        'OUT_OF_BOUNDS',
+      );
+    }
+  }
+
+  let indices: Uint32Array;
+  if (mode === TRIANGLES) {
+    if (raw.length % 3) {
+      warnings.push(`${label} has ${raw.length} indices, not a multiple of 3; the last ${raw.length % 3} were ignored.`);
+      raw = raw.subarray(0, raw.length - (raw.length % 3));
+    }
+    indices = raw;
+  } else {
+    const unroll = mode === TRIANGLE_STRIP ? unrollStrip : unrollFan;
+    indices = Uint32Array.from(splitAtRestart(raw, restart).flatMap((run) => unroll(run)));
+  }
+  if (indices.length === 0) return null;
+
+  // glTF: without NORMAL, tangents must be ignored (they were made for normals we don't have).
+  const normals = attr('NORMAL', 3);
+  const tangents = normals ? attr('TANGENT', 4) : null;
+  const uv0 = attr('TEXCOORD_0', 2);
+  const uv1 = attr('TEXCOORD_1', 2);
+  let colors = attr('COLOR_0', 4);
+  // Colours outside 0..1 are invalid glTF; clamping keeps the shader's maths sane.
+  if (colors) colors = colors.map((c) => (c < 0 ? 0 : c > 1 ? 1 : Number.isFinite(c) ? c : 1));
+
+  const targets = prim.listTargets().map((t) => {
+    const p = t.getAttribute('POSITION');
+    const n = t.getAttribute('NORMAL');
+    return {
+      positions: p && p.getCount() === vertexCount ? readFloat(p) : null,
+      normals: n && n.getCount() === vertexCount && normals ? readFloat(n) : null,
+    };
+  });
+  const prims = mesh.listPrimitives();
+  const name =
+    (mesh.getName() || `mesh ${doc.getRoot().listMeshes().indexOf(mesh)}`) +
+    (prims.length > 1 ? ` / primitive ${prims.indexOf(prim)}` : '');
+  return { name, label, positions, normals, tangents, uv0, uv1, colors, indices, targets };
+}
+
+/** Default morph weights (node's, else mesh's) applied to the rest pose. */
+function applyMorph(d: Decoded, weights: number[]): { positions: Float32Array; normals: Float32Array | null } {
+  if (!weights.some((w) => w !== 0) || d.targets.length === 0) return { positions: d.positions, normals: d.normals };
+  const positions = d.positions.slice();
+  const normals = d.normals ? d.normals.slice() : null;
+  d.targets.forEach((t, k) => {
+    const w = weights[k] ?? 0;
+    if (!w) return;
+    if (t.positions) for (let i = 0; i < positions.length; i++) positions[i] += w * t.positions[i];
+    if (t.normals && normals) for (let i = 0; i < normals.length; i++) normals[i] += w * t.normals[i];
+  });
+  return { positions, normals };
+}
+
+function place(file: string, d: Decoded, m: Float64Array, weights: number[], material: number): PrimitiveDesc {
+  const morphed = applyMorph(d, weights);
+  const plain = isIdentity(m);
+  const positions = plain ? morphed.positions.slice() : transformPoints(morphed.positions, m);
+  if (!plain && !allFinite(positions)) {
+    throw new ModelError(file, `node transforms make the POSITION values of ${d.label} non-finite`, 'INVALID');
+  }
+  const upper = mat3.fromMat4(new Float64Array(9), m) as Float64Array;
+  const det = mat3.determinant(upper);
+  // Normals transform by the inverse transpose, so non-uniform scale keeps them perpendicular.
+  const normalMatrix = (mat3.normalFromMat4(new Float64Array(9), m) as Float64Array | null) ?? upper;
+  const indices = det < 0 ? flipWinding(d.indices) : d.indices.slice();
+
+  let normals: Float32Array;
+  if (morphed.normals) {
+    normals = new Float32Array(morphed.normals.length);
+    const bad = transformDirections(morphed.normals, normalMatrix, 3, normals);
+    if (bad.length) {
+      // Zero-length normals in the file: fill just those from the geometry.
+      const computed = computeNormals(positions, indices);
+      for (const v of bad) normals.set(computed.subarray(v * 3, v * 3 + 3), v * 3);
+    }
+  } else normals = computeNormals(positions, indices);
+
+  let tangents: Float32Array | null = null;
+  if (d.tangents) {
+    tangents = new Float32Array(d.tangents.length);
+    transformDirections(d.tangents, upper, 4, tangents);
+    for (let i = 3; i < tangents.length; i += 4) {
+      const w = tangents[i] < 0 ? -1 : 1;
+      tangents[i] = det < 0 ? -w : w; // a mirror flips the bitangent's handedness
+    }
+  }
+  return {
+    name: d.name,
+    positions,
+    normals,
+    tangents,
+    uv0: d.uv0,
+    uv1: d.uv1,
+    colors: d.colors,
+    indices,
+    material,
+  };
+}
+
+/** Concatenates copies of one primitive (same attributes present in each). */
+function merge(copies: PrimitiveDesc[]): PrimitiveDesc {
+  const cat = (pick: (p: PrimitiveDesc) => Float32Array | null): Float32Array | null => {
+    if (!pick(copies[0])) return null;
+    const out = new Float32Array(copies.reduce((n, p) => n + pick(p)!.length, 0));
+    let o = 0;
+    for (const p of copies) {
+      out.set(pick(p)!, o);
+      o += pick(p)!.length;
+    }
+    return out;
+  };
+  const indices = new Uint32Array(copies.reduce((n, p) => n + p.indices.length, 0));
+  let io = 0;
+  let base = 0;
+  for (const p of copies) {
+    for (let i = 0; i < p.indices.length; i++) indices[io + i] = p.indices[i] + base;
+    io += p.indices.length;
+    base += p.positions.length / 3;
+  }
+  return {
+    ...copies[0],
+    positions: cat((p) => p.positions)!,
+    normals: cat((p) => p.normals)!,
+    tangents: cat((p) => p.tangents),
+    uv0: cat((p) => p.uv0),
+    uv1: cat((p) => p.uv1),
+    colors: cat((p) => p.colors),
+    indices,
+  };
+}
+
+const fmt = (n: number) => n.toLocaleString('en-US');
+
+export function flatten(
+  doc: Document,
+  file: string,
+  materialIndex: Map<Material, number>,
+  warnings: string[],
+): PrimitiveDesc[] {
+  const placements = collectPlacements(doc, warnings);
+
+  // Count first, so an oversized file is refused before anything big is allocated.
+  let triangles = 0;
+  let vertices = 0;
+  let nonTriangle = 0;
+  let noPosition = 0;
+  const seen = new Set<Primitive>();
+  for (const p of placements) {
+    for (const prim of p.mesh.listPrimitives()) {
+      if (!isDrawable(prim)) {
+        if (!seen.has(prim)) {
+          if (prim.getMode() < TRIANGLES) nonTriangle++;
+          else noPosition++;
+        }
+        seen.add(prim);
+        continue;
+      }
+      triangles += countTriangles(prim) * p.count;
+      vertices += prim.getAttribute('POSITION')!.getCount() * p.count;
+    }
+  }
+  if (triangles > LIMITS.maxTriangles) {
+    throw new ModelError(file, `has ${fmt(triangles)} triangles; Patina draws at most ${fmt(LIMITS.maxTriangles)}`, 'TOO_LARGE');
+  }
+  if (vertices > LIMITS.maxVertices) {
+    throw new ModelError(file, `has ${fmt(vertices)} vertices; Patina draws at most ${fmt(LIMITS.maxVertices)}`, 'TOO_LARGE');
+  }
+  if (nonTriangle) {
+    warnings.push(`${nonTriangle} point/line primitive${nonTriangle === 1 ? '' : 's'} skipped (Patina draws triangles only).`);
+  }
+  if (noPosition) {
+    warnings.push(`${noPosition} primitive${noPosition === 1 ? '' : 's'} without a POSITION attribute skipped.`);
+  }
+
+  const cache = new Map<Primitive, Decoded | null>();
+  const out: PrimitiveDesc[] = [];
+  for (const p of placements) {
+    const weights = p.node?.getWeights().length ? p.node.getWeights() : p.mesh.getWeights();
+    for (const prim of p.mesh.listPrimitives()) {
+      if (!isDrawable(prim) || p.count === 0) continue;
+      if (!cache.has(prim)) cache.set(prim, decode(doc, file, p.mesh, prim, warnings));
+      const d = cache.get(prim);
+      if (!d) continue;
+      const material = prim.getMaterial();
+      const index = material ? (materialIndex.get(material) ?? -1) : -1;
+      const copies = Array.from({ length: p.count }, (_, i) => place(file, d, instanceMatrix(p, i), weights, index));
+      // GPU instances become one merged primitive: one draw call, not thousands.
+      out.push(copies.length === 1 ? copies[0] : merge(copies));
+    }
+  }
+
+  if (out.length === 0) {
+    const meshes = doc.getRoot().listMeshes().length;
+    let why: string;
+    if (meshes === 0) why = 'has no meshes';
+    else if (nonTriangle && !noPosition) why = 'contains no triangles to draw (only points/lines)';
+    else if (noPosition && !nonTriangle) why = 'contains no triangles to draw (its primitives have no POSITION attribute)';
+    else if (nonTriangle || noPosition) why = 'contains no triangles to draw (only points/lines and primitives without positions)';
+    else if (placements.length === 0) why = 'contains no triangles to draw (no mesh is visible in its scene)';
+    else why = 'contains no triangles to draw (every triangle list is empty)';
+    throw new ModelError(file, why, 'NO_TRIANGLES');
+  }
+  return out;
+}

@@ -1,0 +1,97 @@
+// Public entry point of the loader: a URL or dropped files in, a CPU-side Asset out, or a
+// ModelError with a code and a sentence the page can show. Nothing else escapes.
+
+import { ModelError } from './asset';
+import type { Asset } from './asset';
+import { flatten } from './flatten';
+import { convertMaterials } from './materials';
+import { normalise } from './normalise';
+import { readDocument } from './read';
+import { openSource, sourceName } from './sources';
+import { makeProgress } from './types';
+import type { InputFile, LoadOptions, ModelSource } from './types';
+
+export type { InputFile, LoadOptions, ModelSource } from './types';
+
+/** Lets the browser paint the progress bar between heavy synchronous steps. */
+const breathe = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
+
+export async function loadModel(source: ModelSource, options: LoadOptions = {}): Promise<Asset> {
+  const progress = makeProgress(options.onProgress);
+  const warnings: string[] = [];
+  let name = sourceName(source);
+  try {
+    const opened = await openSource(source, options, progress);
+    name = opened.name;
+    warnings.push(...opened.warnings);
+    const doc = await readDocument(opened, progress, warnings);
+
+    progress(0.85, 'Building meshes');
+    await breathe();
+    const { materials, images, index } = convertMaterials(doc, warnings);
+    const primitives = flatten(doc, name, index, warnings);
+    warnMissingUvSets(primitives, materials, warnings);
+
+    progress(0.95, 'Centring model');
+    await breathe();
+    const bounds = normalise(primitives);
+    if (bounds.radius === 0) warnings.push('All vertices are at the same point, so the model has no size.');
+
+    let triangles = 0;
+    let vertices = 0;
+    for (const p of primitives) {
+      triangles += p.indices.length / 3;
+      vertices += p.positions.length / 3;
+    }
+    progress(1, 'Done');
+    return { name, primitives, materials, images, bounds, triangles, vertices, warnings };
+  } catch (e) {
+    throw asModelError(name, e);
+  }
+}
+
+/** Anything that is not already a ModelError (a bug, an out-of-memory) still reaches the page as one. */
+function asModelError(file: string, e: unknown): ModelError {
+  if (e instanceof ModelError) return e;
+  // Only genuine allocation failures; other RangeErrors come from bad data.
+  if (e instanceof RangeError && /allocation failed|out of memory/i.test(e.message)) {
+    return new ModelError(file, `is too large to load in this browser tab (${e.message})`, 'TOO_LARGE');
+  }
+  const msg = e instanceof Error ? e.message : String(e);
+  return new ModelError(file, `could not be read: ${msg}`, 'INVALID');
+}
+
+/** A texture on TEXCOORD_1 of a primitive that has no TEXCOORD_1 would sample garbage. */
+function warnMissingUvSets(primitives: Asset['primitives'], materials: Asset['materials'], warnings: string[]): void {
+  const uses = (m: Asset['materials'][number], set: number) =>
+    [m.baseColorTexture, m.metallicRoughnessTexture, m.normalTexture, m.occlusionTexture, m.emissiveTexture].some(
+      (t) => t !== null && t.texCoord === set,
+    );
+  const affected = new Set<string>();
+  for (const p of primitives) {
+    const m = p.material >= 0 ? materials[p.material] : null;
+    if (!m) continue;
+    if ((uses(m, 0) && !p.uv0) || (uses(m, 1) && !p.uv1)) affected.add(p.name);
+  }
+  if (affected.size) {
+    const names = [...affected].slice(0, 3).map((n) => `"${n}"`).join(', ');
+    warnings.push(
+      `${affected.size === 1 ? 'Mesh' : 'Meshes'} ${names}${affected.size > 3 ? ` and ${affected.size - 3} more` : ''} ${affected.size === 1 ? 'has' : 'have'} textures but lack the UV set they need; those textures may look wrong.`,
+    );
+  }
+}
+
+/** Files from an <input type=file> or a drop; keeps folder paths so relative URIs resolve. */
+export async function filesFromFileList(files: File[]): Promise<InputFile[]> {
+  return Promise.all(
+    Array.from(files, async (file) => {
+      const name = file.webkitRelativePath || file.name;
+      try {
+        return { name, bytes: new Uint8Array(await file.arrayBuffer()) };
+      } catch (e) {
+        // E.g. the file was moved or deleted between the drop and the read.
+        throw new ModelError(name, `could not be read (${e instanceof Error ? e.message : String(e)})`, 'MISSING_RESOURCE');
+      }
+    }),
+  );
+}

@@ -1,0 +1,157 @@
+// Uploads a CPU-side Asset (and its decoded images) to the GPU inside one resource scope,
+// so replacing the model or losing the context frees everything in one call.
+
+import type { Asset, MaterialDesc, PrimitiveDesc, TextureRef, UvTransform } from '../gltf/asset';
+import { createGeometry, deleteGeometry, type AttributeData, type Geometry } from '../gl/geometry';
+import { ResourceScope } from '../gl/scope';
+import { createImageTexture } from '../gl/texture';
+import { mat3 } from 'gl-matrix';
+
+export interface GpuTexture {
+  texture: WebGLTexture;
+  texCoord: number;
+  uvTransform: mat3;
+}
+
+export interface GpuMaterial {
+  desc: MaterialDesc;
+  baseColor: GpuTexture | null;
+  metallicRoughness: GpuTexture | null;
+  normal: GpuTexture | null;
+  occlusion: GpuTexture | null;
+  emissive: GpuTexture | null;
+}
+
+export interface GpuPrimitive {
+  geometry: Geometry;
+  material: GpuMaterial;
+  hasUv0: boolean;
+  hasUv1: boolean;
+  hasTangents: boolean;
+  hasColors: boolean;
+  /** Centroid, for back-to-front sorting of blended primitives. */
+  centroid: [number, number, number];
+}
+
+export const DEFAULT_MATERIAL: MaterialDesc = {
+  name: 'default',
+  baseColorFactor: [1, 1, 1, 1],
+  baseColorTexture: null,
+  metallicFactor: 1,
+  roughnessFactor: 1,
+  metallicRoughnessTexture: null,
+  normalTexture: null,
+  normalScale: 1,
+  occlusionTexture: null,
+  occlusionStrength: 1,
+  emissiveFactor: [0, 0, 0],
+  emissiveTexture: null,
+  emissiveStrength: 1,
+  alphaMode: 'OPAQUE',
+  alphaCutoff: 0.5,
+  doubleSided: false,
+};
+
+/** KHR_texture_transform as the matrix T · R · S the shader applies to (u, v, 1). */
+export function uvTransformMatrix(t: UvTransform | null): mat3 {
+  const m = mat3.create();
+  if (!t) return m;
+  const c = Math.cos(t.rotation);
+  const s = Math.sin(t.rotation);
+  // Column-major translation · rotation · scale, with the rotation matrix exactly as the
+  // extension's GLSL: mat3(cos, sin, 0, -sin, cos, 0, 0, 0, 1).
+  mat3.set(m, c * t.scale[0], s * t.scale[0], 0, -s * t.scale[1], c * t.scale[1], 0, t.offset[0], t.offset[1], 1);
+  return m;
+}
+
+function centroid(p: PrimitiveDesc): [number, number, number] {
+  const c: [number, number, number] = [0, 0, 0];
+  const n = p.positions.length / 3;
+  for (let i = 0; i < p.positions.length; i += 3) {
+    c[0] += p.positions[i];
+    c[1] += p.positions[i + 1];
+    c[2] += p.positions[i + 2];
+  }
+  return n ? [c[0] / n, c[1] / n, c[2] / n] : c;
+}
+
+export class GpuModel {
+  readonly primitives: GpuPrimitive[] = [];
+  private scope = new ResourceScope();
+
+  constructor(
+    private gl: WebGL2RenderingContext,
+    readonly asset: Asset,
+    images: (ImageBitmap | null)[],
+  ) {
+    const textureCache = new Map<string, WebGLTexture>();
+    const texture = (ref: TextureRef | null, srgb: boolean): GpuTexture | null => {
+      if (!ref) return null;
+      const image = images[ref.image];
+      if (!image) return null; // undecodable image: already reported as a warning
+      const s = ref.sampler;
+      const key = `${ref.image}|${srgb}|${s.magFilter}|${s.minFilter}|${s.wrapS}|${s.wrapT}`;
+      let tex = textureCache.get(key);
+      if (!tex) {
+        tex = this.scope.own(createImageTexture(gl, image, s, srgb), (t) => gl.deleteTexture(t));
+        textureCache.set(key, tex);
+      }
+      return { texture: tex, texCoord: ref.texCoord, uvTransform: uvTransformMatrix(ref.transform) };
+    };
+    const materials = asset.materials.map((desc) => this.material(desc, texture));
+    const fallback = this.material(DEFAULT_MATERIAL, texture);
+
+    for (const p of asset.primitives) {
+      const attributes: AttributeData[] = [
+        { location: 0, size: 3, data: p.positions },
+        { location: 1, size: 3, data: p.normals },
+      ];
+      if (p.uv0) attributes.push({ location: 2, size: 2, data: p.uv0 });
+      if (p.uv1) attributes.push({ location: 3, size: 2, data: p.uv1 });
+      if (p.tangents) attributes.push({ location: 4, size: 4, data: p.tangents });
+      if (p.colors) attributes.push({ location: 5, size: 4, data: p.colors });
+      const geometry = this.scope.own(createGeometry(gl, attributes, p.indices), (g) => deleteGeometry(gl, g));
+      this.primitives.push({
+        geometry,
+        material: materials[p.material] ?? fallback,
+        hasUv0: !!p.uv0,
+        hasUv1: !!p.uv1,
+        hasTangents: !!p.tangents,
+        hasColors: !!p.colors,
+        centroid: centroid(p),
+      });
+    }
+  }
+
+  private material(desc: MaterialDesc, texture: (ref: TextureRef | null, srgb: boolean) => GpuTexture | null): GpuMaterial {
+    return {
+      desc,
+      baseColor: texture(desc.baseColorTexture, true),
+      metallicRoughness: texture(desc.metallicRoughnessTexture, false),
+      normal: texture(desc.normalTexture, false),
+      occlusion: texture(desc.occlusionTexture, false),
+      emissive: texture(desc.emissiveTexture, true),
+    };
+  }
+
+  dispose(): void {
+    this.scope.dispose();
+    this.primitives.length = 0;
+    void this.gl;
+  }
+}
+
+/** Decodes the asset's encoded images; an undecodable one becomes null plus a warning. */
+export async function decodeImages(asset: Asset): Promise<(ImageBitmap | null)[]> {
+  return Promise.all(
+    asset.images.map(async (img) => {
+      try {
+        const blob = new Blob([img.bytes as BlobPart], { type: img.mimeType || 'image/png' });
+        return await createImageBitmap(blob, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
+      } catch {
+        asset.warnings.push(`image "${img.name}" could not be decoded (${img.mimeType || 'unknown type'}); drawn without it`);
+        return null;
+      }
+    }),
+  );
+}

@@ -1,0 +1,67 @@
+// The #include resolver: splices chunk files into an entry point once each, and keeps a line
+// map so a compile error can name the chunk and line it came from. Pure: sources come in as a
+// path → text table, so it runs in unit tests without a browser.
+
+import type { ShaderSource, SourceLine } from '../gl/program';
+
+export class IncludeError extends Error {
+  constructor(message: string) {
+    super(message);
+    this.name = 'IncludeError';
+  }
+}
+
+const INCLUDE = /^\s*#include\s+"([^"]+)"\s*$/;
+
+export function resolveIncludes(entry: string, sources: Readonly<Record<string, string>>): ShaderSource {
+  const lines: string[] = [];
+  const lineMap: SourceLine[] = [];
+  const included = new Set<string>();
+
+  const visit = (file: string, stack: string[]): void => {
+    const text = sources[file];
+    if (text === undefined) {
+      const from = stack.length ? ` (included from ${stack[stack.length - 1]})` : '';
+      throw new IncludeError(`shader file not found: ${file}${from}`);
+    }
+    included.add(file);
+    text.split('\n').forEach((line, i) => {
+      const m = INCLUDE.exec(line);
+      if (!m) {
+        lines.push(line);
+        lineMap.push({ file, line: i + 1 });
+        return;
+      }
+      const target = m[1];
+      if (included.has(target)) return; // once per program, like #pragma once
+      visit(target, [...stack, `${file}:${i + 1}`]);
+    });
+  };
+
+  visit(entry, []);
+  return { code: lines.join('\n'), lineMap };
+}
+
+/** Puts `#version` first and the variant's #defines after it; the line map follows. */
+export function withDefines(src: ShaderSource, defines: Readonly<Record<string, string | number | boolean>>): ShaderSource {
+  const lines = src.code.split('\n');
+  const map = src.lineMap.slice();
+  const versionAt = lines.findIndex((l) => /^\s*#version/.test(l));
+  const head = Object.keys(defines)
+    .sort()
+    .filter((k) => defines[k] !== false)
+    .map((k) => `#define ${k} ${defines[k] === true ? 1 : defines[k]}`);
+  const insertAt = versionAt + 1; // 0 when there is no #version line
+  lines.splice(insertAt, 0, ...head);
+  map.splice(insertAt, 0, ...head.map((_, i) => ({ file: '<defines>', line: i + 1 })));
+  return { code: lines.join('\n'), lineMap: map };
+}
+
+/** Stable cache key of a variant: entry points plus sorted defines. */
+export function variantKey(vs: string, fs: string, defines: Readonly<Record<string, string | number | boolean>>): string {
+  const parts = Object.keys(defines)
+    .sort()
+    .filter((k) => defines[k] !== false)
+    .map((k) => `${k}=${defines[k]}`);
+  return `${vs}|${fs}|${parts.join(',')}`;
+}

@@ -1,0 +1,176 @@
+/**
+ * Orbit camera math (pure, no DOM).
+ *
+ * The model is normalised to a unit bounding sphere at the origin, so the
+ * default camera sits 3.2 units down +Z looking at the origin along −Z.
+ *
+ * Conventions (all angles in degrees):
+ *  - yaw 0, pitch 0  → eye = target + (0, 0, distance), looking down −Z.
+ *  - yaw > 0         → the eye swings towards +X.
+ *  - pitch > 0       → the eye rises towards +Y.
+ */
+import { mat4, vec3 } from 'gl-matrix';
+
+export interface CameraState {
+  /** Degrees, wrapped to (-180, 180]. */
+  yaw: number;
+  /** Degrees, clamped to [-89, 89]. */
+  pitch: number;
+  /** World units from target to eye, clamped to [0.3, 20]. */
+  distance: number;
+  target: [number, number, number];
+  /** Vertical field of view in degrees, clamped to [1, 179]. */
+  fovY: number;
+}
+
+export const DEFAULT_CAMERA: CameraState = Object.freeze({
+  yaw: 0,
+  pitch: 0,
+  distance: 3.2,
+  target: Object.freeze([0, 0, 0]) as unknown as [number, number, number],
+  fovY: 45,
+}) as CameraState;
+
+export const PITCH_LIMIT = 89;
+export const MIN_DISTANCE = 0.3;
+export const MAX_DISTANCE = 20;
+export const MIN_FOV = 1;
+export const MAX_FOV = 179;
+/** Fixed clip planes (benchmark contract). */
+export const NEAR = 0.1;
+export const FAR = 100;
+
+const DEG = Math.PI / 180;
+const UP: readonly [number, number, number] = [0, 1, 0];
+
+const clamp = (v: number, lo: number, hi: number): number => Math.min(hi, Math.max(lo, v));
+
+/** Wraps an angle in degrees to (-180, 180]. */
+export function wrapDegrees(deg: number): number {
+  const r = 180 - ((((180 - deg) % 360) + 360) % 360);
+  // Avoid returning -0.
+  return r === 0 ? 0 : r;
+}
+
+function copyState(s: CameraState): CameraState {
+  return { yaw: s.yaw, pitch: s.pitch, distance: s.distance, target: [s.target[0], s.target[1], s.target[2]], fovY: s.fovY };
+}
+
+export class OrbitCamera {
+  state: CameraState;
+  /** The state reset() returns to: DEFAULT_CAMERA overlaid with the constructor argument. */
+  home: CameraState;
+
+  constructor(state?: Partial<CameraState>) {
+    this.state = copyState(DEFAULT_CAMERA);
+    this.set(state ?? {});
+    this.home = copyState(this.state);
+  }
+
+  /** Applies the given fields, clamping/wrapping them. Non-finite values are ignored. */
+  set(partial: Partial<CameraState>): void {
+    const s = this.state;
+    const ok = (v: number | undefined): v is number => typeof v === 'number' && Number.isFinite(v);
+    if (ok(partial.yaw)) s.yaw = wrapDegrees(partial.yaw);
+    if (ok(partial.pitch)) s.pitch = clamp(partial.pitch, -PITCH_LIMIT, PITCH_LIMIT);
+    if (ok(partial.distance)) s.distance = clamp(partial.distance, MIN_DISTANCE, MAX_DISTANCE);
+    if (ok(partial.fovY)) s.fovY = clamp(partial.fovY, MIN_FOV, MAX_FOV);
+    const t = partial.target;
+    if (t && ok(t[0]) && ok(t[1]) && ok(t[2])) s.target = [t[0], t[1], t[2]];
+  }
+
+  rotate(dYawDeg: number, dPitchDeg: number): void {
+    this.set({ yaw: this.state.yaw + dYawDeg, pitch: this.state.pitch + dPitchDeg });
+  }
+
+  /** distance *= factor (factor < 1 moves closer), clamped. Non-positive factors are ignored. */
+  zoom(factor: number): void {
+    if (!(factor > 0) || !Number.isFinite(factor)) return;
+    this.set({ distance: this.state.distance * factor });
+  }
+
+  /**
+   * Moves the target in the view plane: target += (right·dx + up·dy) · distance·tan(fovY/2).
+   * dx = dy = 1 therefore moves the target by half the visible height at the target's depth
+   * (i.e. one NDC unit vertically; horizontally the caller multiplies by aspect if it wants
+   * exact NDC). To make content follow a pointer drag, pass a negative dx for a rightward drag.
+   */
+  pan(dxNdc: number, dyNdc: number): void {
+    if (!Number.isFinite(dxNdc) || !Number.isFinite(dyNdc)) return;
+    const { right, up } = this.basis();
+    const k = this.state.distance * Math.tan((this.state.fovY * DEG) / 2);
+    const t = this.state.target;
+    this.set({
+      target: [
+        t[0] + (right[0] * dxNdc + up[0] * dyNdc) * k,
+        t[1] + (right[1] * dxNdc + up[1] * dyNdc) * k,
+        t[2] + (right[2] * dxNdc + up[2] * dyNdc) * k,
+      ],
+    });
+  }
+
+  reset(): void {
+    this.state = copyState(this.home);
+  }
+
+  /** Makes `state` (clamped) the new home and moves there (a new model's framing). */
+  setHome(state: Partial<CameraState>): void {
+    this.state = copyState(DEFAULT_CAMERA);
+    this.set(state);
+    this.home = copyState(this.state);
+  }
+
+  /** Unit vector from target to eye. */
+  private offsetDir(): [number, number, number] {
+    const y = this.state.yaw * DEG;
+    const p = this.state.pitch * DEG;
+    const cp = Math.cos(p);
+    return [Math.sin(y) * cp, Math.sin(p), Math.cos(y) * cp];
+  }
+
+  /** Camera right and up vectors in world space. */
+  basis(): { right: [number, number, number]; up: [number, number, number]; forward: [number, number, number] } {
+    const y = this.state.yaw * DEG;
+    const p = this.state.pitch * DEG;
+    const sy = Math.sin(y), cy = Math.cos(y), sp = Math.sin(p), cp = Math.cos(p);
+    return {
+      right: [cy, 0, -sy],
+      up: [-sy * sp, cp, -cy * sp],
+      forward: [-sy * cp, -sp, -cy * cp],
+    };
+  }
+
+  eye(out: vec3 = vec3.create()): vec3 {
+    const d = this.offsetDir();
+    const { distance, target } = this.state;
+    out[0] = target[0] + d[0] * distance;
+    out[1] = target[1] + d[1] * distance;
+    out[2] = target[2] + d[2] * distance;
+    return out;
+  }
+
+  view(out: mat4 = mat4.create()): mat4 {
+    const e = this.eye();
+    return mat4.lookAt(out, e, this.state.target, UP);
+  }
+
+  projection(aspect: number, out: mat4 = mat4.create()): mat4 {
+    const a = Number.isFinite(aspect) && aspect > 0 ? aspect : 1;
+    return mat4.perspective(out, this.state.fovY * DEG, a, NEAR, FAR);
+  }
+
+  /** Field-wise comparison with tolerance; yaw is compared modulo 360. */
+  equals(other: CameraState, eps = 1e-6): boolean {
+    const s = this.state;
+    const near = (a: number, b: number): boolean => Math.abs(a - b) <= eps;
+    return (
+      Math.abs(wrapDegrees(s.yaw - other.yaw)) <= eps &&
+      near(s.pitch, other.pitch) &&
+      near(s.distance, other.distance) &&
+      near(s.fovY, other.fovY) &&
+      near(s.target[0], other.target[0]) &&
+      near(s.target[1], other.target[1]) &&
+      near(s.target[2], other.target[2])
+    );
+  }
+}

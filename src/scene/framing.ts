@@ -1,0 +1,24 @@
+// Where the camera starts for a model. Models are normalised to a unit sphere, so the default
+// distance always fits; only flat models (a grid, a quad lying in XZ) need to be seen from above.
+
+import type { Asset } from '../gltf/asset';
+import { DEFAULT_CAMERA, type CameraState } from './camera';
+
+/** Extent along Y of the normalised positions (0 for a sheet lying in XZ). */
+export function heightExtent(asset: Asset): number {
+  let min = Infinity;
+  let max = -Infinity;
+  for (const p of asset.primitives) {
+    for (let i = 1; i < p.positions.length; i += 3) {
+      const y = p.positions[i];
+      if (y < min) min = y;
+      if (y > max) max = y;
+    }
+  }
+  return max > min ? max - min : 0;
+}
+
+export function homeCamera(asset: Asset): CameraState {
+  const flat = heightExtent(asset) < 0.05;
+  return { ...DEFAULT_CAMERA, target: [0, 0, 0], pitch: flat ? 35 : DEFAULT_CAMERA.pitch };
+}
