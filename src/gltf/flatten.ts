@@ -120,6 +120,11 @@ function instanceMatrix(p: Placement, i: number): Float64Array {
   return mat4.multiply(new Float64Array(16), p.world, local) as Float64Array;
 }
 
+function finiteOrZero(a: Float32Array | null): Float32Array | null {
+  if (a) for (let i = 0; i < a.length; i++) if (!Number.isFinite(a[i])) a[i] = 0;
+  return a;
+}
+
 function isDrawable(prim: Primitive): boolean {
   const mode = prim.getMode();
   return (mode === TRIANGLES || mode === TRIANGLE_STRIP || mode === TRIANGLE_FAN) && !!prim.getAttribute('POSITION');
@@ -183,8 +188,9 @@ function decode(doc: Document, file: string, mesh: Mesh, prim: Primitive, warnin
   // glTF: without NORMAL, tangents must be ignored (they were made for normals we don't have).
   const normals = attr('NORMAL', 3);
   const tangents = normals ? attr('TANGENT', 4) : null;
-  const uv0 = attr('TEXCOORD_0', 2);
-  const uv1 = attr('TEXCOORD_1', 2);
+  // NaN texture coordinates would poison mip selection for the whole triangle.
+  const uv0 = finiteOrZero(attr('TEXCOORD_0', 2));
+  const uv1 = finiteOrZero(attr('TEXCOORD_1', 2));
   let colors = attr('COLOR_0', 4);
   // Colours outside 0..1 are invalid glTF; clamping keeps the shader's maths sane.
   if (colors) colors = colors.map((c) => (c < 0 ? 0 : c > 1 ? 1 : Number.isFinite(c) ? c : 1));
@@ -222,8 +228,8 @@ function place(file: string, d: Decoded, m: Float64Array, weights: number[], mat
   const morphed = applyMorph(d, weights);
   const plain = isIdentity(m);
   const positions = plain ? morphed.positions.slice() : transformPoints(morphed.positions, m);
-  if (!plain && !allFinite(positions)) {
-    throw new ModelError(file, `node transforms make the POSITION values of ${d.label} non-finite`, 'INVALID');
+  if ((!plain || morphed.positions !== d.positions) && !allFinite(positions)) {
+    throw new ModelError(file, `node transforms or morph weights make the POSITION values of ${d.label} non-finite`, 'INVALID');
   }
   const upper = mat3.fromMat4(new Float64Array(9), m) as Float64Array;
   const det = mat3.determinant(upper);

@@ -3,8 +3,15 @@
 
 import type { Document, Material, Texture, TextureInfo } from '@gltf-transform/core';
 import type { EmissiveStrength, PBRSpecularGlossiness, Transform } from '@gltf-transform/extensions';
-import type { AlphaMode, ImageDesc, MaterialDesc, SamplerDesc, TextureRef, Vec3, Vec4 } from './asset';
+import type { AlphaMode, ImageDesc, MaterialDesc, SamplerDesc, TextureRef, Vec2, Vec3, Vec4 } from './asset';
 import { DECODABLE, sniffImageType } from './image-type';
+
+// Extension values are not schema-checked before reading; fall back to defaults when odd.
+const num = (v: unknown, fallback: number): number => (typeof v === 'number' && Number.isFinite(v) ? v : fallback);
+function vec<T extends number[]>(v: unknown, fallback: T): T {
+  const ok = Array.isArray(v) && v.length === fallback.length && v.every((x) => typeof x === 'number' && Number.isFinite(x));
+  return (ok ? [...(v as number[])] : [...fallback]) as T;
+}
 
 const LINEAR = 9729;
 const LINEAR_MIPMAP_LINEAR = 9987;
@@ -64,9 +71,9 @@ export function convertMaterials(doc: Document, warnings: string[]): ConvertedMa
       sampler,
       transform: transform
         ? {
-            offset: [...transform.getOffset()] as [number, number],
-            rotation: transform.getRotation(),
-            scale: [...transform.getScale()] as [number, number],
+            offset: vec<Vec2>(transform.getOffset(), [0, 0]),
+            rotation: num(transform.getRotation(), 0),
+            scale: vec<Vec2>(transform.getScale(), [1, 1]),
           }
         : null,
     };
@@ -89,7 +96,7 @@ export function convertMaterials(doc: Document, warnings: string[]): ConvertedMa
       occlusionStrength: m.getOcclusionStrength(),
       emissiveFactor: [...m.getEmissiveFactor()] as Vec3,
       emissiveTexture: ref(m.getEmissiveTexture(), m.getEmissiveTextureInfo(), name),
-      emissiveStrength: m.getExtension<EmissiveStrength>('KHR_materials_emissive_strength')?.getEmissiveStrength() ?? 1,
+      emissiveStrength: num(m.getExtension<EmissiveStrength>('KHR_materials_emissive_strength')?.getEmissiveStrength(), 1),
       alphaMode: (['OPAQUE', 'MASK', 'BLEND'].includes(m.getAlphaMode()) ? m.getAlphaMode() : 'OPAQUE') as AlphaMode,
       alphaCutoff: m.getAlphaCutoff(),
       doubleSided: m.getDoubleSided(),
@@ -99,10 +106,10 @@ export function convertMaterials(doc: Document, warnings: string[]): ConvertedMa
       // Approximation: diffuse as base colour on a dielectric; glossiness inverts to roughness.
       // Specular colour and the specular-glossiness texture have no metal-rough equivalent.
       specGloss.push(name);
-      desc.baseColorFactor = [...sg.getDiffuseFactor()] as Vec4;
+      desc.baseColorFactor = vec<Vec4>(sg.getDiffuseFactor(), [1, 1, 1, 1]);
       desc.baseColorTexture = ref(sg.getDiffuseTexture(), sg.getDiffuseTextureInfo(), name);
       desc.metallicFactor = 0;
-      desc.roughnessFactor = 1 - sg.getGlossinessFactor();
+      desc.roughnessFactor = 1 - num(sg.getGlossinessFactor(), 1);
       desc.metallicRoughnessTexture = null;
     }
     return desc;

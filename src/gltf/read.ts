@@ -42,7 +42,7 @@ export async function readDocument(src: OpenedSource, progress: Progress, warnin
     if (e instanceof ModelError) throw e;
     const msg = (e as Error)?.message ?? String(e);
     if (needed.draco && /draco/i.test(msg)) throw new ModelError(file, `has a Draco-compressed mesh that could not be decoded (${msg})`, 'INVALID');
-    if (needed.meshopt && /meshopt/i.test(msg)) throw new ModelError(file, `has meshopt-compressed data that could not be decoded (${msg})`, 'INVALID');
+    if (needed.meshopt && /meshopt|malformed buffer data/i.test(msg)) throw new ModelError(file, `has meshopt-compressed data that could not be decoded (${msg})`, 'INVALID');
     throw new ModelError(file, `could not be read: ${msg}`, 'INVALID');
   }
 }

@@ -195,6 +195,23 @@ export function checkStructure(file: string, json: GltfJson, warnings: string[])
       intField(ti.texCoord, `${what} ${slot} texCoord`, 0);
     };
     if (m.pbrMetallicRoughness !== undefined && !isObj(m.pbrMetallicRoughness)) throw invalid(`${what} pbrMetallicRoughness is not an object`);
+    const pbr = (m.pbrMetallicRoughness ?? {}) as Record<string, unknown>;
+    const mat = m as Record<string, unknown>;
+    numbers(pbr.baseColorFactor, 4, `${what} baseColorFactor`);
+    numbers(mat.emissiveFactor, 3, `${what} emissiveFactor`);
+    for (const [key, value] of [
+      ['metallicFactor', pbr.metallicFactor],
+      ['roughnessFactor', pbr.roughnessFactor],
+      ['alphaCutoff', mat.alphaCutoff],
+      ['normalTexture.scale', (m.normalTexture as Record<string, unknown> | undefined)?.scale],
+      ['occlusionTexture.strength', (m.occlusionTexture as Record<string, unknown> | undefined)?.strength],
+    ] as const) {
+      if (value !== undefined && (typeof value !== 'number' || !Number.isFinite(value))) throw invalid(`${what} ${key} must be a number`);
+    }
+    if (mat.alphaMode !== undefined && !['OPAQUE', 'MASK', 'BLEND'].includes(mat.alphaMode as string)) {
+      throw invalid(`${what} has unknown alphaMode ${JSON.stringify(mat.alphaMode)}`);
+    }
+    if (mat.doubleSided !== undefined && typeof mat.doubleSided !== 'boolean') throw invalid(`${what} doubleSided must be true or false`);
     info(m.pbrMetallicRoughness?.baseColorTexture, 'baseColorTexture');
     info(m.pbrMetallicRoughness?.metallicRoughnessTexture, 'metallicRoughnessTexture');
     info(m.normalTexture, 'normalTexture');
@@ -332,7 +349,16 @@ function checkMeshes(
         });
       }
       const draco = (p.extensions as Record<string, unknown> | undefined)?.KHR_draco_mesh_compression;
-      if (isObj(draco)) ref(draco.bufferView, 'bufferViews', `${what} (KHR_draco_mesh_compression)`, true);
+      if (isObj(draco)) {
+        ref(draco.bufferView, 'bufferViews', `${what} (KHR_draco_mesh_compression)`, true);
+        if (!isObj(draco.attributes)) throw invalid(`${what} KHR_draco_mesh_compression has no attributes map`);
+        for (const [semantic, id] of Object.entries(draco.attributes)) {
+          // The decoder fills the primitive's accessor of the same semantic; it must exist.
+          if (!isInt(id) || p.attributes?.[semantic] === undefined) {
+            throw invalid(`${what} KHR_draco_mesh_compression lists ${semantic}, which the primitive does not have`);
+          }
+        }
+      }
     });
   });
 }

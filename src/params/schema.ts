@@ -5,6 +5,8 @@
 // variant). Values are stored in UI space — sRGB hex colours, degrees — and converted once at
 // upload (see render/uniforms.ts).
 
+import { PROCEDURAL_PARAMS } from './procedural';
+
 export type Vec3Value = [number, number, number];
 
 interface Base {
@@ -152,11 +154,24 @@ const VIEW: ParamDef[] = [
   },
 ];
 
+const TIME: ParamDef[] = [
+  {
+    id: 'play', group: 'Time', label: 'Play', type: 'boolean', default: true,
+    doc: 'Runs the clock of animated noise (flowing layers, water, clouds, the boiling sun). Paused, nothing is redrawn.',
+  },
+  {
+    id: 'timeSpeed', group: 'Time', label: 'Speed', type: 'number', default: 1, min: 0, max: 5, step: 0.05,
+    doc: 'How fast the clock runs: 1 is real time.',
+  },
+];
+
 export const PARAMS: readonly ParamDef[] = [
   ...MATERIAL,
+  ...PROCEDURAL_PARAMS,
   ...[0, 1, 2, 3].flatMap(lightParams),
   ...RENDERING,
   ...VIEW,
+  ...TIME,
 ];
 
 export const PARAM_BY_ID: ReadonlyMap<string, ParamDef> = new Map(PARAMS.map((p) => [p.id, p]));

@@ -10,6 +10,7 @@ import { ProgramCache, Program, type Defines } from './program-cache';
 import type { GpuModel, GpuPrimitive, GpuTexture } from './gpu-model';
 import { hexToSrgb, paramDefines, uploadParamUniforms } from './uniforms';
 import { SHADER_SOURCES } from './shader-sources';
+import { withDerivedDefines } from './procedural-defines';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
@@ -29,6 +30,8 @@ export class Renderer {
   /** Last shader compile error, shown in the page; the previous variant keeps drawing. */
   shaderError: string | null = null;
   extraDefines: DefineHook | null = null;
+  /** Seconds on the animation clock (u_time). */
+  time = 0;
   private lastGood = new Map<GpuPrimitive, Program>();
   private model = mat4.create();
   private normalMatrix = mat3.create();
@@ -63,7 +66,7 @@ export class Renderer {
     }
     d.ALPHA_MODE = ALPHA_MODES[m.desc.alphaMode];
     if (m.desc.doubleSided) d.DOUBLE_SIDED = true;
-    return d;
+    return withDerivedDefines(d);
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
@@ -135,6 +138,7 @@ export class Renderer {
     gl.uniformMatrix3fv(program.location('u_normalMatrix'), false, this.normalMatrix);
     gl.uniformMatrix4fv(program.location('u_viewProjection'), false, this.viewProjection);
     gl.uniform3fv(program.location('u_cameraPosition'), this.eye);
+    gl.uniform1f(program.location('u_time'), this.time);
     uploadParamUniforms(gl, program, params);
     this.uploadMaterial(program, prim);
 

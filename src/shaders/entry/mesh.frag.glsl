@@ -15,6 +15,12 @@ precision highp float;
 #include "material/textures.glsl"
 #include "material/normal.glsl"
 #include "lighting/point-lights.glsl"
+#ifdef PROCEDURAL
+#include "noise/field.glsl"
+#include "material/layers.glsl"
+#include "bump/height.glsl"
+#include "bump/perturb.glsl"
+#endif
 
 in vec3 v_worldPosition;
 in vec3 v_modelPosition;
@@ -76,6 +82,33 @@ uniform vec3 u_lightColor[LIGHT_COUNT];
 uniform float u_lightIntensity[LIGHT_COUNT];
 uniform float u_ambient;
 uniform float u_exposure;
+
+#ifdef PROCEDURAL
+// The noise field (schema group Noise) and its layers; see src/params/procedural.ts.
+uniform float u_time;
+uniform float u_noiseScale;
+uniform vec3 u_noiseOffset;
+uniform int u_noiseSeed;
+uniform vec3 u_noiseFlow;
+uniform float u_frequency;
+uniform float u_amplitude;
+uniform float u_persistence;
+uniform float u_lacunarity;
+uniform int u_octaves;
+uniform float u_marbleFrequency;
+uniform float u_marbleDistortion;
+uniform vec3 u_dirtColor;
+uniform float u_dirtAmount, u_dirtContrast, u_dirtBias;
+uniform float u_roughnessTarget;
+uniform float u_roughnessAmount, u_roughnessContrast, u_roughnessBias;
+uniform float u_albedoAmount, u_albedoContrast, u_albedoBias;
+uniform float u_metallicTarget;
+uniform float u_metallicAmount, u_metallicContrast, u_metallicBias;
+uniform float u_bumpThreshold;
+uniform float u_bumpStrength;
+uniform vec3 u_reliefColor;
+uniform float u_reliefAmount, u_reliefSharpness, u_reliefRoughness, u_reliefMetallic;
+#endif
 
 out vec4 fragColor;
 
@@ -160,6 +193,118 @@ void main() {
   s.metallic = clamp(metallic, 0.0, 1.0);
   s.roughness = clamp(roughness, 0.02, 1.0);
   s.ao = ao;
+#endif
+
+#ifdef PROCEDURAL
+  // ---- Procedural imperfections: one noise field, every layer (thesis chapter 3) ----------
+#if NOISE_SPACE == 2
+  vec3 p = vec3(uv0, 0.0);
+#elif NOISE_SPACE == 1
+  vec3 p = v_worldPosition;
+#else
+  vec3 p = v_modelPosition;
+#endif
+  // Seed: a far, irrational jump through the (period-289) lattice gives an unrelated pattern.
+  p = p * u_noiseScale + u_noiseOffset + float(u_noiseSeed) * vec3(17.31, -29.17, 41.73) + u_time * u_noiseFlow;
+#ifdef BAND_LIMIT
+  float footprint = max(length(dFdx(p)), length(dFdy(p)));
+#else
+  float footprint = 0.0;
+#endif
+  NoiseParams np;
+  np.frequency = u_frequency;
+  np.amplitude = u_amplitude;
+  np.persistence = u_persistence;
+  np.lacunarity = u_lacunarity;
+  np.octaves = u_octaves;
+  np.marbleAxis = MARBLE_AXIS == 0 ? vec3(1.0, 0.0, 0.0) : (MARBLE_AXIS == 1 ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0));
+  np.marbleFrequency = u_marbleFrequency;
+  np.marbleDistortion = u_marbleDistortion;
+#ifdef NOISE_GRADIENT
+  NoiseField field = noiseField(p, np, footprint);
+#else
+  NoiseField field = noiseFieldValue(p, np, footprint);
+#endif
+
+#ifdef DIRT_LAYER
+  s.albedo = mix(s.albedo, u_dirtColor, layerWeight(fieldFractal(field, DIRT_FRACTAL).x, u_dirtAmount, u_dirtContrast, u_dirtBias));
+#endif
+#ifdef ALBEDO_LAYER
+  s.albedo = albedoNoise(s.albedo, fieldFractal(field, ALBEDO_FRACTAL).x, u_albedoAmount, u_albedoContrast, u_albedoBias);
+#endif
+#ifdef ROUGHNESS_LAYER
+  s.roughness = mix(s.roughness, u_roughnessTarget, layerWeight(fieldFractal(field, ROUGHNESS_FRACTAL).x, u_roughnessAmount, u_roughnessContrast, u_roughnessBias));
+#endif
+#ifdef METALLIC_LAYER
+  s.metallic = mix(s.metallic, u_metallicTarget, layerWeight(fieldFractal(field, METALLIC_FRACTAL).x, u_metallicAmount, u_metallicContrast, u_metallicBias));
+#endif
+
+#ifdef BUMP_THRESHOLD
+  float threshold = u_bumpThreshold;
+#else
+  float threshold = 1e9; // "none": every point is perturbed
+#endif
+  vec4 heightSource = fieldFractal(field, BUMP_FRACTAL);
+  vec4 height = clampHeight(heightSource, threshold);
+#ifdef BUMP_INVERT
+  height = -height;
+#endif
+#ifdef BUMP_LAYER
+#if BUMP_METHOD == 1
+  // The thesis' method: the height at four screen-space neighbours (four more field evaluations).
+  float hl = clampHeight(fieldFractal(noiseFieldValue(p - dFdx(p), np, footprint), BUMP_FRACTAL), threshold).x;
+  float hr = clampHeight(fieldFractal(noiseFieldValue(p + dFdx(p), np, footprint), BUMP_FRACTAL), threshold).x;
+  float hd = clampHeight(fieldFractal(noiseFieldValue(p - dFdy(p), np, footprint), BUMP_FRACTAL), threshold).x;
+  float hu = clampHeight(fieldFractal(noiseFieldValue(p + dFdy(p), np, footprint), BUMP_FRACTAL), threshold).x;
+#ifdef BUMP_INVERT
+  hl = -hl; hr = -hr; hd = -hd; hu = -hu;
+#endif
+  s.N = bumpNormalThesis(s.N, v_worldPosition, p, hl, hr, hd, hu, u_bumpStrength);
+#elif NOISE_SPACE == 2
+  s.N = bumpNormalSurfaceGradient(s.N, v_worldPosition, dot(height.yzw, dFdx(p)), dot(height.yzw, dFdy(p)), u_bumpStrength);
+#else
+  s.N = bumpNormalAnalytic(s.N, height.yzw, u_bumpStrength);
+#endif
+#endif
+
+#ifdef RELIEF_LAYER
+#ifdef BUMP_THRESHOLD
+  float reliefLevel = threshold;
+#else
+  float reliefLevel = 0.0; // unclamped height: colour the valleys below zero
+#endif
+  float relief = u_reliefAmount * reliefMask(heightSource.x, reliefLevel, u_reliefSharpness);
+  s.albedo = mix(s.albedo, u_reliefColor, relief);
+  s.roughness = mix(s.roughness, u_reliefRoughness, relief);
+  s.metallic = mix(s.metallic, u_reliefMetallic, relief);
+#else
+  float relief = 0.0;
+#endif
+
+#if defined(DEBUG_VIEW) && DEBUG_VIEW > 0
+  vec3 debugColor;
+#if DEBUG_VIEW == 1
+  debugColor = vec3(field.fbm.x * 0.5 + 0.5);
+#elif DEBUG_VIEW == 2
+  debugColor = vec3(field.turbulence.x);
+#elif DEBUG_VIEW == 3
+  debugColor = vec3(field.marble.x);
+#elif DEBUG_VIEW == 4
+  debugColor = vec3(clamp(height.x * 2.0 + 0.5, 0.0, 1.0));
+#elif DEBUG_VIEW == 5
+  debugColor = s.N * 0.5 + 0.5;
+#elif DEBUG_VIEW == 6
+  debugColor = linearToSrgb(s.albedo);
+#elif DEBUG_VIEW == 7
+  debugColor = vec3(s.roughness);
+#elif DEBUG_VIEW == 8
+  debugColor = vec3(s.metallic);
+#else
+  debugColor = vec3(relief);
+#endif
+  fragColor = vec4(debugColor, 1.0);
+  return;
+#endif
 #endif
 
   vec3 color = u_ambient * s.albedo * s.ao

@@ -1,0 +1,232 @@
+// Schema entries of the procedural imperfections (thesis chapters 1 and 3). One noise field —
+// the octave parameters of the Noise group — feeds every layer, so the dirt, the worn roughness
+// and the relief colour land exactly where the bump is (the thesis' complaint 4), and one octave
+// loop serves them all. Each layer picks which fractal of that field it uses.
+
+import type { ParamDef } from './schema';
+
+const FRACTALS = [
+  { value: 'turbulence', label: 'Turbulence  Σ a·|noise|' },
+  { value: 'fbm', label: 'fBm  Σ a·noise' },
+  { value: 'marble', label: 'Marble  |sin(k·axis + s·fBm)|' },
+] as const;
+
+const NOISE: ParamDef[] = [
+  {
+    id: 'noiseSpace', group: 'Noise', label: 'Noise space', type: 'enum', default: 'object', define: 'NOISE_SPACE',
+    options: [
+      { value: 'object', label: 'Object (normalised)' },
+      { value: 'world', label: 'World' },
+      { value: 'uv', label: 'Texture UV' },
+    ],
+    doc: 'Where the noise is evaluated. Object space is the model scaled to a unit sphere, so the same parameters give the same look on any model whatever its units or density (the thesis\' complaint 3).',
+  },
+  {
+    id: 'noiseScale', group: 'Noise', label: 'Scale', type: 'number', default: 1, min: 0.05, max: 20, step: 0.05, uniform: 'u_noiseScale',
+    doc: 'Multiplies the position before the noise: larger values make smaller, denser features.',
+  },
+  {
+    id: 'noiseOffset', group: 'Noise', label: 'Offset', type: 'vec3', default: [0, 0, 0], min: -100, max: 100, step: 0.1, uniform: 'u_noiseOffset',
+    doc: 'Slides the noise pattern over the surface without changing its character.',
+  },
+  {
+    id: 'noiseSeed', group: 'Noise', label: 'Seed', type: 'number', default: 0, min: 0, max: 999, step: 1, integer: true, uniform: 'u_noiseSeed',
+    doc: 'Picks another, unrelated pattern with the same statistics. Noise is deterministic: the same seed always gives the same surface.',
+  },
+  {
+    id: 'frequency', group: 'Noise', label: 'Frequency', type: 'number', default: 4, min: 0.1, max: 64, step: 0.1, uniform: 'u_frequency',
+    doc: 'Multiplies the coordinates passed to the first octave: higher frequency, smaller features. The thesis uses 4.',
+  },
+  {
+    id: 'amplitude', group: 'Noise', label: 'Amplitude', type: 'number', default: 0.5, min: 0, max: 2, step: 0.01, uniform: 'u_amplitude',
+    doc: "Multiplies the first octave's result: how strong the noise is overall. The thesis uses 0.5.",
+  },
+  {
+    id: 'persistence', group: 'Noise', label: 'Persistence', type: 'number', default: 0.5, min: 0, max: 1, step: 0.01, uniform: 'u_persistence',
+    doc: 'Multiplies the amplitude after each octave (usually below 1): low values keep only the coarse shapes, high values keep the fine grain strong.',
+  },
+  {
+    id: 'lacunarity', group: 'Noise', label: 'Lacunarity', type: 'number', default: 2, min: 1, max: 4, step: 0.01, uniform: 'u_lacunarity',
+    doc: 'Multiplies the frequency after each octave: 2 doubles the detail per octave.',
+  },
+  {
+    id: 'octaves', group: 'Noise', label: 'Octaves', type: 'number', default: 4, min: 1, max: 8, step: 1, integer: true, uniform: 'u_octaves',
+    doc: 'How many noise layers of rising frequency are summed. Each one adds finer detail and costs one more noise evaluation per pixel.',
+  },
+  {
+    id: 'bandLimit', group: 'Noise', label: 'Band-limit octaves', type: 'boolean', default: true, define: 'BAND_LIMIT',
+    doc: 'Fades out octaves finer than a pixel, so a distant or dense mesh does not fill with speckle. Turn off to see the aliasing it prevents.',
+  },
+  {
+    id: 'marbleAxis', group: 'Noise', label: 'Marble axis', type: 'enum', default: 'x', define: 'MARBLE_AXIS',
+    options: [
+      { value: 'x', label: 'X (vertical veins)' },
+      { value: 'y', label: 'Y (horizontal veins)' },
+      { value: 'z', label: 'Z' },
+    ],
+    doc: 'The axis the marble stripes run across; the thesis uses x, which gives vertical veins.',
+  },
+  {
+    id: 'marbleFrequency', group: 'Noise', label: 'Marble frequency k', type: 'number', default: 1, min: 0, max: 40, step: 0.1, uniform: 'u_marbleFrequency',
+    doc: 'k in |sin(k·axis + s·fBm)|: how many stripes per unit.',
+  },
+  {
+    id: 'marbleDistortion', group: 'Noise', label: 'Marble distortion s', type: 'number', default: 1, min: 0, max: 20, step: 0.1, uniform: 'u_marbleDistortion',
+    doc: 's in |sin(k·axis + s·fBm)|: how much the fBm bends the stripes into veins.',
+  },
+  {
+    id: 'noiseFlow', group: 'Noise', label: 'Flow (units/s)', type: 'vec3', default: [0, 0, 0], min: -5, max: 5, step: 0.01, uniform: 'u_noiseFlow',
+    doc: 'Moves the noise through space over time, so any layer can animate. Zero keeps the surface still.',
+  },
+];
+
+/** amount, contrast, bias of a layer: weight = amount · clamp(contrast · f + bias, 0, 1). */
+function weightParams(prefix: string, group: string, fractal: string, amount: number, contrast: number, bias: number): ParamDef[] {
+  return [
+    {
+      id: `${prefix}Fractal`, group, label: 'Fractal', type: 'enum', default: fractal, define: `${prefix.toUpperCase()}_FRACTAL`,
+      options: FRACTALS,
+      doc: 'Which fractal of the noise field drives this layer. Turbulence gives light, patchy dirt; fBm gives heavier, blotchy dirt (thesis Figures 13–14).',
+    },
+    {
+      id: `${prefix}Amount`, group, label: 'Amount', type: 'number', default: amount, min: 0, max: 1, step: 0.01, uniform: `u_${prefix}Amount`,
+      doc: 'How much of the layer is applied at most: 0 is none, 1 is all of it where the noise is strongest.',
+    },
+    {
+      id: `${prefix}Contrast`, group, label: 'Contrast', type: 'number', default: contrast, min: 0, max: 8, step: 0.05, uniform: `u_${prefix}Contrast`,
+      doc: 'Multiplies the noise value before it is clamped to 0–1: higher contrast gives harder-edged patches.',
+    },
+    {
+      id: `${prefix}Bias`, group, label: 'Bias', type: 'number', default: bias, min: -1, max: 1, step: 0.01, uniform: `u_${prefix}Bias`,
+      doc: 'Added to the noise value before clamping: raise it to spread the layer over more of the surface, lower it to keep only the strongest spots.',
+    },
+  ];
+}
+
+const DIRT: ParamDef[] = [
+  {
+    id: 'dirtOn', group: 'Dirt', label: 'Dirt colour', type: 'boolean', default: false, define: 'DIRT_LAYER',
+    doc: "The thesis' dirt: colour = mix(object colour, dirt colour, a), with a taken from the noise (Figures 13–14).",
+  },
+  {
+    id: 'dirtColor', group: 'Dirt', label: 'Dirt colour', type: 'color', default: '#9c7a55', uniform: 'u_dirtColor',
+    doc: 'The colour of the dirt; the thesis uses a light brown over a white object.',
+  },
+  ...weightParams('dirt', 'Dirt', 'turbulence', 1, 1, 0),
+];
+
+const ROUGHNESS: ParamDef[] = [
+  {
+    id: 'roughnessNoiseOn', group: 'Worn roughness', label: 'Noise into roughness', type: 'boolean', default: false, define: 'ROUGHNESS_LAYER',
+    doc: 'Noise in place of a roughness map: some parts become smoother than others and the object looks worn (Figure 15a).',
+  },
+  {
+    id: 'roughnessTarget', group: 'Worn roughness', label: 'Worn roughness', type: 'number', default: 0.8, min: 0.02, max: 1, step: 0.01, uniform: 'u_roughnessTarget',
+    doc: 'The roughness the surface reaches where the noise is strongest.',
+  },
+  ...weightParams('roughness', 'Worn roughness', 'fbm', 1, 0.5, 0.5),
+];
+
+const ALBEDO: ParamDef[] = [
+  {
+    id: 'albedoNoiseOn', group: 'Albedo noise', label: 'Noise into albedo', type: 'boolean', default: false, define: 'ALBEDO_LAYER',
+    doc: 'Noise in place of an albedo map: the base colour is darkened by the noise, a dirty look. Less convincing on metals, whose albedo tints reflections rather than diffuse light (Figure 15b).',
+  },
+  ...weightParams('albedo', 'Albedo noise', 'fbm', 1, 0.5, 0.5),
+];
+
+const METALLIC: ParamDef[] = [
+  {
+    id: 'metallicNoiseOn', group: 'Metallic noise', label: 'Noise into metallic', type: 'boolean', default: false, define: 'METALLIC_LAYER',
+    doc: 'Noise in place of a metallic map: patches of the metal turn dielectric, like oxide or grime on bare metal.',
+  },
+  {
+    id: 'metallicTarget', group: 'Metallic noise', label: 'Metallic where noisy', type: 'number', default: 0, min: 0, max: 1, step: 0.01, uniform: 'u_metallicTarget',
+    doc: 'The metallic value the surface reaches where the noise is strongest.',
+  },
+  ...weightParams('metallic', 'Metallic noise', 'fbm', 1, 1, 0),
+];
+
+const BUMP: ParamDef[] = [
+  {
+    id: 'bumpOn', group: 'Bump', label: 'Procedural bump', type: 'boolean', default: false, define: 'BUMP_LAYER',
+    doc: 'Perturbs the shading normal with a height h(p) = min(threshold, f(p)): scratches, corrosion or cracks with no geometry change (thesis 3.2).',
+  },
+  {
+    id: 'bumpFractal', group: 'Bump', label: 'Height function f', type: 'enum', default: 'fbm', define: 'BUMP_FRACTAL',
+    options: FRACTALS,
+    doc: 'Turbulence gives scratches, fBm corrosion, marble cracks (Figures 17, 18, 19).',
+  },
+  {
+    id: 'bumpThresholdOn', group: 'Bump', label: 'Clamp with threshold', type: 'boolean', default: true, define: 'BUMP_THRESHOLD',
+    doc: 'h = min(threshold, f). Unclamped, every point is perturbed and the surface looks "polluted" (Figures 17a, 18a, 19a).',
+  },
+  {
+    id: 'bumpThreshold', group: 'Bump', label: 'Threshold', type: 'number', default: 0.1, min: 0.005, max: 1, step: 0.005, uniform: 'u_bumpThreshold',
+    doc: 'Heights above it are flattened; only the valleys below it stay bumped. Lower values give finer, sparser imperfections (0.1 and 0.05 look best in the thesis).',
+  },
+  {
+    id: 'bumpStrength', group: 'Bump', label: 'Strength', type: 'number', default: 0.05, min: 0, max: 1, step: 0.005, uniform: 'u_bumpStrength',
+    doc: 'How steep the bumps look: scales the height gradient that tilts the normal.',
+  },
+  {
+    id: 'bumpInvert', group: 'Bump', label: 'Invert', type: 'boolean', default: false, define: 'BUMP_INVERT',
+    doc: 'Turns pits into ridges.',
+  },
+  {
+    id: 'bumpMethod', group: 'Bump', label: 'Method', type: 'enum', default: 'analytic', define: 'BUMP_METHOD',
+    options: [
+      { value: 'analytic', label: 'Analytic gradient' },
+      { value: 'thesis', label: "Thesis (screen-space neighbours)" },
+    ],
+    doc: "Analytic: the normal tilts by the height's exact gradient, one noise evaluation per octave. Thesis: the height is sampled at four screen-space neighbours and the normal is their cross product — the original method, 4× the work and blocky up close.",
+  },
+];
+
+const RELIEF: ParamDef[] = [
+  {
+    id: 'reliefOn', group: 'Relief colour', label: 'Colour in the relief', type: 'boolean', default: false, define: 'RELIEF_LAYER',
+    doc: 'Paints rust, paint or grime into the bumped valleys, driven by the same height as the bump, so colour lands exactly where the relief is (Figure 21).',
+  },
+  {
+    id: 'reliefColor', group: 'Relief colour', label: 'Colour', type: 'color', default: '#7a3814', uniform: 'u_reliefColor',
+    doc: 'Colour of the material in the valleys (rust by default).',
+  },
+  {
+    id: 'reliefAmount', group: 'Relief colour', label: 'Amount', type: 'number', default: 1, min: 0, max: 1, step: 0.01, uniform: 'u_reliefAmount',
+    doc: 'Opacity of the relief colour.',
+  },
+  {
+    id: 'reliefSharpness', group: 'Relief colour', label: 'Sharpness', type: 'number', default: 20, min: 0.5, max: 200, step: 0.5, uniform: 'u_reliefSharpness',
+    doc: 'How fast the colour reaches full strength below the threshold: low values give soft stains, high values crisp edges.',
+  },
+  {
+    id: 'reliefRoughness', group: 'Relief colour', label: 'Roughness', type: 'number', default: 0.9, min: 0.02, max: 1, step: 0.01, uniform: 'u_reliefRoughness',
+    doc: 'Roughness of the material in the valleys (rust is rough).',
+  },
+  {
+    id: 'reliefMetallic', group: 'Relief colour', label: 'Metallic', type: 'number', default: 0, min: 0, max: 1, step: 0.01, uniform: 'u_reliefMetallic',
+    doc: 'Metallic value in the valleys (rust and paint are dielectrics: 0).',
+  },
+];
+
+const TEACHING: ParamDef[] = [
+  {
+    id: 'debugView', group: 'Pipeline stage', label: 'Show', type: 'enum', default: 'final', define: 'DEBUG_VIEW',
+    options: [
+      { value: 'final', label: 'Final image' },
+      { value: 'fbm', label: 'Noise field: fBm' },
+      { value: 'turbulence', label: 'Noise field: turbulence' },
+      { value: 'marble', label: 'Noise field: marble' },
+      { value: 'height', label: 'Bump height h(p)' },
+      { value: 'normal', label: 'Shading normal' },
+      { value: 'albedo', label: 'Albedo after layers' },
+      { value: 'roughness', label: 'Roughness after layers' },
+      { value: 'metallic', label: 'Metallic after layers' },
+      { value: 'relief', label: 'Relief colour mask' },
+    ],
+    doc: 'Shows one stage of the pipeline instead of the lit image: the raw noise, the bump height, the perturbed normal, or a material channel after the layers.',
+  },
+];
+
+export const PROCEDURAL_PARAMS: readonly ParamDef[] = [...NOISE, ...DIRT, ...ROUGHNESS, ...ALBEDO, ...METALLIC, ...BUMP, ...RELIEF, ...TEACHING];
