@@ -5,13 +5,11 @@ import type { App, AppInfo } from './app';
 import type { ParamStore } from './params/store';
 import type { Params } from './params/schema';
 import type { CheckedPartial } from './params/validate';
+import type { CameraPose } from './params/url';
+import type { BundledModel, Session } from './session';
 import { filesFromFileList, type InputFile } from './gltf/load';
 
-export interface BundledModel {
-  id: string;
-  label: string;
-  url: string;
-}
+export type { BundledModel } from './session';
 
 export interface PatinaApi {
   ready: Promise<void>;
@@ -19,26 +17,29 @@ export interface PatinaApi {
   set(partial: Partial<Params>): CheckedPartial;
   models(): BundledModel[];
   load(source: string | File[] | InputFile[]): Promise<void>;
+  /** Applies a preset (defaults + its parameters, and its model if it names one). */
+  preset(id: string): Promise<void>;
+  /** Reads the camera, or moves it first (partial pose, or "home"). */
+  camera(pose?: Partial<CameraPose> | 'home'): CameraPose;
   screenshot(options?: { scale?: number }): Promise<Blob>;
   info(): AppInfo;
 }
 
-export function createApi(
-  app: App,
-  store: ParamStore,
-  models: BundledModel[],
-  ready: Promise<void>,
-  resolveModel: (idOrUrl: string) => string,
-): PatinaApi {
+export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>): PatinaApi {
   return {
     ready,
     get: () => store.get(),
     set: (partial) => store.set(partial),
-    models: () => models.map((m) => ({ ...m })),
+    models: () => session.models.map((m) => ({ ...m })),
     async load(source) {
-      if (typeof source === 'string') return app.load(resolveModel(source));
+      if (typeof source === 'string') return session.load(source);
       const files = source.length && source[0] instanceof File ? await filesFromFileList(source as File[]) : (source as InputFile[]);
-      return app.load(files);
+      return session.load(files);
+    },
+    preset: (id) => session.applyPreset(id),
+    camera(pose) {
+      if (pose !== undefined) session.setCamera(pose);
+      return session.camera();
     },
     screenshot: (options) => app.screenshot(options?.scale ?? 1),
     info: () => app.info(),

@@ -16,6 +16,11 @@ import { readPixelsToPng } from './render/screenshot';
 
 export type AppState = 'loading' | 'ready' | 'error';
 
+/** Bundled models (models/…) are known valid; everything else gets the validator's report. */
+function isUserModel(source: ModelSource): boolean {
+  return typeof source !== 'string' || !/^(\.\/)?models\/[\w-]+\.glb$/.test(source);
+}
+
 export interface AppInfo {
   renderer: string;
   triangles: number;
@@ -39,6 +44,12 @@ export interface AppOptions {
   onState?: (state: AppState, detail?: string) => void;
   onProgress?: (fraction: number, label: string) => void;
   onWarnings?: (warnings: string[]) => void;
+  /** Transparent canvas (embed `bg=transparent`): the GL context gets an alpha channel. */
+  alpha?: boolean;
+  /** Called after every drawn frame with its CPU time in ms (fps monitor, camera → URL). */
+  onFrame?: (cpuMs: number) => void;
+  /** Whether to run the Khronos validator on this source after it is shown (not for bundled models). */
+  validate?: (source: ModelSource) => boolean;
 }
 
 export class App {
@@ -67,7 +78,7 @@ export class App {
     readonly store: ParamStore,
     private options: AppOptions,
   ) {
-    this.gl = createContext(canvas, { antialias: options.antialias, alpha: false });
+    this.gl = createContext(canvas, { antialias: options.antialias, alpha: options.alpha ?? false });
     this.renderer = new Renderer(this.gl);
     this.controls = new OrbitControls(canvas, this.camera, { zoom: options.zoom, onChange: () => this.requestRender() });
     this.disposers.push(store.subscribe(() => this.requestRender()));
@@ -107,6 +118,7 @@ export class App {
         await this.nextFrame();
         this.options.onWarnings?.(asset.warnings);
         this.options.onState?.('ready');
+        if ((this.options.validate ?? isUserModel)(source)) void this.reportValidator(source, asset);
       } catch (e) {
         const message = e instanceof Error ? e.message : String(e);
         this.lastError = message;
@@ -118,6 +130,24 @@ export class App {
     const p = this.loadQueue.then(run, run);
     this.loadQueue = p.catch(() => undefined);
     return p;
+  }
+
+  /**
+   * The Khronos validator's findings, shown as warnings once it has run (lazily loaded, in the
+   * background: the model is already on screen).
+   */
+  private async reportValidator(source: ModelSource, asset: Asset): Promise<void> {
+    try {
+      const { validatorWarnings } = await import('./gltf/validator-report');
+      const found = await validatorWarnings(source);
+      if (!found.length || this.asset !== asset) return;
+      asset.warnings.push(...found);
+      this.options.onWarnings?.(asset.warnings);
+    } catch (e) {
+      if (this.asset !== asset) return;
+      asset.warnings.push(`the glTF validator could not check this file (${e instanceof Error ? e.message : String(e)})`);
+      this.options.onWarnings?.(asset.warnings);
+    }
   }
 
   requestRender(): void {
@@ -149,9 +179,11 @@ export class App {
   /** Draws one frame synchronously into the canvas. */
   drawNow(): void {
     if (this.lost) return;
+    const t0 = performance.now();
     this.resize();
     this.stats = this.renderer.render(this.gpuModel, this.camera, this.store.peek(), this.canvas.width, this.canvas.height);
     this.framesDrawn++;
+    this.options.onFrame?.(performance.now() - t0);
     const waiters = this.frameWaiters;
     this.frameWaiters = [];
     for (const w of waiters) w();

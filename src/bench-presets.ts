@@ -24,7 +24,30 @@ export function benchPresetParams(preset: BenchPreset): Partial<Params> {
     case 'pbr':
       return CONTRACT_METAL;
     case 'corrosion':
-      return { ...CONTRACT_METAL };
+      // CONTRACT.md §5: h = min(0.1, fbm), bump scale 0.05; albedo mixed towards (0.6, 0.45, 0.3)
+      // linear (sRGB #cbb395) by turbulence; roughness mix(0.35, 0.8, fbm·0.5 + 0.5). The bump uses
+      // Patina's analytic method: the same normal up to the thesis' finite differences.
+      return {
+        ...CONTRACT_METAL,
+        bumpOn: true,
+        bumpFractal: 'fbm',
+        bumpThresholdOn: true,
+        bumpThreshold: 0.1,
+        bumpStrength: 0.05,
+        bumpMethod: 'analytic',
+        dirtOn: true,
+        dirtFractal: 'turbulence',
+        dirtColor: '#cbb395',
+        dirtAmount: 1,
+        dirtContrast: 1,
+        dirtBias: 0,
+        roughnessNoiseOn: true,
+        roughnessFractal: 'fbm',
+        roughnessTarget: 0.8,
+        roughnessAmount: 1,
+        roughnessContrast: 0.5,
+        roughnessBias: 0.5,
+      };
     default:
       throw new Error(`unknown bench preset "${String(preset)}" (flat, pbr or corrosion)`);
   }

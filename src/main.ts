@@ -1,23 +1,38 @@
-// Boot: read the URL, build the store and the app, wire the UI, expose window.patina, and
-// show any fatal problem (no WebGL2) in the page instead of the canvas.
+// Boot: read the URL (parameters, preset, model, camera, page options), build the store, the app
+// and the session, wire the UI for this mode (full app, ?embed=1, controls=0), the URL sync and,
+// inside an iframe, the postMessage bridge; expose window.patina; show any fatal problem (no
+// WebGL2) in the page instead of the canvas.
 
 import { App, type AppState } from './app';
-import { createApi, type BundledModel, type PatinaApi } from './api';
+import { createApi, type PatinaApi } from './api';
 import { ParamStore } from './params/store';
+import { readPageOptions, readUrl } from './params/url';
 import { NoWebGL2Error } from './gl/context';
+import { Session, type BundledModel } from './session';
 import { Messages, showFatal } from './ui/messages';
 import { installDropZone } from './ui/drop-zone';
 import { Panel } from './ui/panel';
-import { filesFromFileList } from './gltf/load';
+import { Toolbar } from './ui/toolbar';
+import { createActions } from './ui/actions';
+import { startUrlSync } from './ui/url-sync';
+import { installHideKey } from './ui/hide-key';
+import type { FrameMonitor } from './ui/monitor';
+import { EmbedBridge } from './embed/bridge';
+import { installEmbedOverlay } from './embed/overlay';
+import { makeTransparent } from './embed/transparent';
 import { startBench } from './bench';
 
 declare global {
   interface Window {
     patina: PatinaApi;
+    /** Inside an iframe: the postMessage bridge (its stats help hosts and tests see refusals). */
+    patinaEmbed?: EmbedBridge;
   }
 }
 
 const DEFAULT_MODEL = 'teapot';
+/** Phone-sized screens start with the panel collapsed. */
+const PHONE_QUERY = '(max-width: 600px), (max-height: 500px)';
 
 async function fetchModelList(): Promise<BundledModel[]> {
   try {
@@ -33,21 +48,38 @@ function setState(state: AppState): void {
   document.body.dataset.state = state;
 }
 
+function safeLocalStorage(): Storage | null {
+  try {
+    return window.localStorage;
+  } catch {
+    return null; // sandboxed iframe, storage disabled
+  }
+}
+
 async function boot(): Promise<void> {
   const url = new URL(location.href);
+  const page = readPageOptions(url.searchParams);
+  const fromUrl = readUrl(url.searchParams);
   const stage = document.getElementById('stage')!;
   const canvas = document.getElementById('view') as HTMLCanvasElement;
+  const toolbarEl = document.getElementById('toolbar')!;
+  const panelRoot = document.getElementById('panel')!;
   const messages = new Messages(document.getElementById('messages')!, document.getElementById('progress')!);
   const store = new ParamStore();
   const models = await fetchModelList();
-  const resolveModel = (idOrUrl: string): string => models.find((m) => m.id === idOrUrl)?.url ?? idOrUrl;
+  const withUi = page.controls && !page.embed;
+  document.body.classList.toggle('embed', page.embed);
+  document.body.classList.toggle('no-controls', !page.controls);
 
+  let session: Session | null = null;
+  let monitor: FrameMonitor | null = null;
   let app: App;
   try {
     app = new App(canvas, store, {
       antialias: true,
       maxPixelRatio: 2,
-      zoom: url.searchParams.get('zoom') !== '0',
+      zoom: page.zoom,
+      alpha: page.transparent,
       onState: (state, detail) => {
         setState(state);
         if (state === 'loading') messages.clear('error');
@@ -56,42 +88,74 @@ async function boot(): Promise<void> {
       },
       onProgress: (fraction, label) => messages.setProgress(fraction, label),
       onWarnings: (warnings) => {
-        messages.clear('warning');
-        for (const w of warnings) messages.show('warning', w);
+        messages.clearGroup('model');
+        for (const w of warnings) messages.show('warning', w, undefined, { group: 'model' });
+      },
+      onFrame: (cpuMs) => {
+        monitor?.frame(cpuMs);
+        session?.checkCamera();
       },
     });
   } catch (e) {
     setState('error');
     const text = e instanceof NoWebGL2Error ? e.message : `Patina could not start: ${e instanceof Error ? e.message : String(e)}`;
     showFatal(stage, text);
-    document.getElementById('toolbar')?.remove();
+    toolbarEl.remove();
+    panelRoot.remove();
     return;
   }
+  if (page.transparent) makeTransparent(app.gl);
 
-  // Model picker and file button.
-  const select = document.getElementById('model-select') as HTMLSelectElement;
-  for (const m of models) select.add(new Option(m.label, m.id));
-  const requested = url.searchParams.get('model') ?? DEFAULT_MODEL;
-  if (models.some((m) => m.id === requested)) select.value = requested;
-  else select.add(new Option('(from URL)', ''), 0), (select.value = '');
-  select.addEventListener('change', () => void app.load(resolveModel(select.value)).catch(() => {}));
-  const fileInput = document.getElementById('file-input') as HTMLInputElement;
-  document.getElementById('open-file')!.addEventListener('click', () => fileInput.click());
-  fileInput.addEventListener('change', async () => {
-    if (!fileInput.files?.length) return;
-    const files = await filesFromFileList([...fileInput.files]);
-    fileInput.value = '';
-    await app.load(files).catch(() => {});
-  });
-  installDropZone(document.body, document.getElementById('drop-hint')!, (files) => void app.load(files).catch(() => {}));
+  // State from the link, before the first load (so the first frame already shows it).
+  store.set(fromUrl.params);
+  const s = new Session(app, store, models, DEFAULT_MODEL);
+  session = s;
+  s.setPreset(fromUrl.preset);
+  for (const w of [...page.warnings, ...fromUrl.warnings]) messages.show('warning', w, undefined, { group: 'url' });
 
-  if (url.searchParams.get('controls') !== '0') new Panel(store);
+  let toolbar: Toolbar | null = null;
+  if (withUi) {
+    toolbar = new Toolbar(
+      s,
+      {
+        modelSelect: document.getElementById('model-select') as HTMLSelectElement,
+        presetSelect: document.getElementById('preset-select') as HTMLSelectElement,
+        openButton: document.getElementById('open-file') as HTMLButtonElement,
+        fileInput: document.getElementById('file-input') as HTMLInputElement,
+      },
+      messages,
+    );
+    const actions = createActions(s, messages, document.getElementById('settings-input') as HTMLInputElement);
+    const panel = new Panel(store, actions, {
+      container: panelRoot,
+      startClosed: window.matchMedia(PHONE_QUERY).matches,
+      storage: safeLocalStorage(),
+    });
+    monitor = panel.monitor;
+    installHideKey([toolbarEl, panelRoot], canvas);
+    installDropZone(document.body, document.getElementById('drop-hint')!, (files) => void s.load(files).catch(() => {}));
+  } else {
+    toolbarEl.remove();
+    panelRoot.remove();
+    if (page.embed && page.controls) installEmbedOverlay(s, stage);
+  }
 
-  const ready = app
-    .load(resolveModel(requested))
+  const requested = fromUrl.model ?? DEFAULT_MODEL;
+  toolbar?.showModel(requested);
+  const ready = s
+    .load(requested)
     .catch(() => app.nextFrame()) // a bad ?model= still gives a first frame and an explanation
-    .then(() => undefined);
-  window.patina = createApi(app, store, models, ready, resolveModel);
+    .then(() => {
+      // The first load frames the model (camera home); a camera from the link goes on top.
+      if (fromUrl.camera) s.setCamera(fromUrl.camera);
+    });
+  window.patina = createApi(app, store, s, ready);
+  if (!page.embed) void ready.then(() => startUrlSync(s));
+  if (window.parent !== window) {
+    const bridge = new EmbedBridge(s, page.allowOrigins);
+    bridge.announce(ready);
+    window.patinaEmbed = bridge;
+  }
 }
 
 const bootUrl = new URL(location.href);

@@ -35,7 +35,6 @@ export async function loadModel(source: ModelSource, options: LoadOptions = {}):
     progress(0.95, 'Centring model');
     await breathe();
     const bounds = normalise(primitives);
-    if (bounds.radius === 0) warnings.push('All vertices are at the same point, so the model has no size.');
 
     let triangles = 0;
     let vertices = 0;
@@ -43,11 +42,38 @@ export async function loadModel(source: ModelSource, options: LoadOptions = {}):
       triangles += p.indices.length / 3;
       vertices += p.positions.length / 3;
     }
+    // Zero-area triangles draw nothing: showing them would replace the last model with an
+    // empty picture (e.g. accessors without data, which glTF reads as zeros).
+    if (!primitives.some(hasVisibleTriangle)) {
+      throw new ModelError(
+        name,
+        bounds.radius === 0
+          ? `contains no triangles to draw (all ${vertices.toLocaleString('en-US')} vertices are at the same point, so every triangle has zero area; often the file has no data for its positions)`
+          : 'contains no triangles to draw (every triangle has zero area)',
+        'NO_TRIANGLES',
+      );
+    }
     progress(1, 'Done');
     return { name, primitives, materials, images, bounds, triangles, vertices, warnings };
   } catch (e) {
     throw asModelError(name, e);
   }
+}
+
+/** Whether the primitive has a triangle of non-zero area (positions already normalised to a unit sphere). */
+function hasVisibleTriangle(p: Asset['primitives'][number]): boolean {
+  const a = p.positions;
+  const idx = p.indices;
+  for (let t = 0; t + 2 < idx.length; t += 3) {
+    const i = idx[t] * 3;
+    const j = idx[t + 1] * 3;
+    const k = idx[t + 2] * 3;
+    const ux = a[j] - a[i], uy = a[j + 1] - a[i + 1], uz = a[j + 2] - a[i + 2];
+    const vx = a[k] - a[i], vy = a[k + 1] - a[i + 1], vz = a[k + 2] - a[i + 2];
+    const cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+    if (cx * cx + cy * cy + cz * cz > 1e-18) return true;
+  }
+  return false;
 }
 
 /** Anything that is not already a ModelError (a bug, an out-of-memory) still reaches the page as one. */

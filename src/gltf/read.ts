@@ -12,7 +12,7 @@ import type { OpenedSource } from './sources';
 import type { Progress } from './types';
 import { checkFileSize, parseContainer } from './validate-bytes';
 import { checkBounds, checkStructure } from './validate-json';
-import { decodeDataUri, isDataUri } from './uri';
+import { decodeDataUri, isDataUri, malformedUri } from './uri';
 
 export async function readDocument(src: OpenedSource, progress: Progress, warnings: string[]): Promise<Document> {
   const file = src.name;
@@ -110,6 +110,11 @@ async function loadResources(
     if (isDataUri(img.uri)) embed(img, `image ${i}`, `__patina_image_${i}`);
     else external.push({ uri: img.uri, what: `image ${i}`, done: () => undefined });
   });
+
+  for (const item of external) {
+    const why = malformedUri(item.uri);
+    if (why) throw new ModelError(file, `${item.what} has an invalid uri ${JSON.stringify(item.uri)} (${why})`, 'INVALID');
+  }
 
   // One request per distinct URI, all in parallel; progress counts finished bytes per file.
   const pending = new Map<string, Promise<Uint8Array>>();

@@ -45,6 +45,17 @@ export function uriScheme(uri: string): string | null {
   return m[1].toLowerCase();
 }
 
+/**
+ * Why `uri` is not a URI reference at all, or null when it is one. A ":" in the first path
+ * segment must end a scheme (RFC 3986 §4.2), so ":" or "1x:y" name nothing that can be fetched
+ * or dropped. Windows drive paths ("C:\…") are left to the resolver, which explains them.
+ */
+export function malformedUri(uri: string): string | null {
+  if (uriScheme(uri) !== null || /^[a-z]:[\\/]/i.test(uri)) return null;
+  const first = uri.split(/[/?#]/)[0];
+  return first.includes(':') ? 'it has a ":" that does not follow a valid URI scheme' : null;
+}
+
 export function isDataUri(uri: string): boolean {
   return /^data:/i.test(uri);
 }

@@ -1,7 +1,8 @@
 // Named presets: one per thesis figure, plus a few of our own. A preset is a partial parameter
-// set on top of the defaults, and optionally a model. Loadable by API, URL (?preset=) and panel.
+// set applied on top of the defaults, and optionally a bundled model. Loadable by API, URL
+// (?preset=) and the panel's picker.
 
-import type { Params } from './schema';
+import { defaults, type Params } from './schema';
 
 export interface Preset {
   id: string; // stable, used in URLs
@@ -15,6 +16,42 @@ export interface Preset {
   params: Partial<Params>;
 }
 
+/** The thesis' plain metal (LearnOpenGL's PBR scene): light grey, metallic, roughness 0.35. */
+const METAL: Partial<Params> = { materialOverride: true, albedo: '#f2f2f2', metallic: 1, roughness: 0.35, ao: 1 };
+/** The thesis' white object under dirt (Figures 13–14). */
+const WHITE: Partial<Params> = { materialOverride: true, albedo: '#ffffff', metallic: 0, roughness: 0.5, ao: 1 };
+
+function thresholdSweep(
+  figure: number,
+  fractal: 'turbulence' | 'fbm' | 'marble',
+  thresholds: (number | null)[],
+  looksLike: string,
+  extra: Partial<Params> = {},
+): Preset[] {
+  return thresholds.map((t, i) => {
+    const letter = String.fromCharCode(97 + i);
+    return {
+      id: `fig${figure}${letter}`,
+      label: `${figure}${letter}: ${t === null ? 'no threshold' : `min(${t}, ${fractal})`}`,
+      group: `Figure ${figure} — ${fractal} bump (${looksLike})`,
+      doc:
+        t === null
+          ? `The ${fractal} applied directly as the height: every point is perturbed and the surface looks polluted.`
+          : `h = min(${t}, ${fractal}(p)): only the valleys below ${t} stay bumped. Lower thresholds give finer, sparser ${looksLike}.`,
+      model: 'sphere',
+      params: {
+        ...METAL,
+        bumpOn: true,
+        bumpMethod: 'thesis',
+        bumpFractal: fractal,
+        bumpThresholdOn: t !== null,
+        ...(t !== null ? { bumpThreshold: t } : {}),
+        ...extra,
+      },
+    };
+  });
+}
+
 export const PRESETS: readonly Preset[] = [
   {
     id: 'default',
@@ -23,22 +60,176 @@ export const PRESETS: readonly Preset[] = [
     doc: "The model's own material under four white point lights.",
     params: {},
   },
+  // Figures 11–12: Phong vs PBR.
   {
-    id: 'fig12-robot-pbr',
+    id: 'fig12-pbr',
     label: 'Robot, PBR',
     group: 'Figures 11–12 — Phong vs PBR',
-    doc: 'The plain metal robot with Cook-Torrance shading: highlights widen and dim with roughness.',
+    doc: 'The plain metal robot with Cook-Torrance shading: highlights widen and dim with roughness, and the metal takes its colour from the albedo.',
     model: 'robot',
-    params: { materialOverride: true, shading: 'pbr' },
+    params: { ...METAL, shading: 'pbr' },
   },
   {
-    id: 'fig12-robot-phong',
+    id: 'fig12-phong',
     label: 'Robot, Phong',
     group: 'Figures 11–12 — Phong vs PBR',
-    doc: 'The same robot with Blinn-Phong: a plastic-looking highlight and no energy conservation.',
+    doc: 'The same robot with Blinn-Phong: a white plastic-looking highlight on a diffuse body, and no energy conservation.',
     model: 'robot',
-    params: { materialOverride: true, shading: 'phong' },
+    params: { ...METAL, shading: 'phong' },
+  },
+  // Figures 13–14: dirt colour.
+  {
+    id: 'fig13-light-dirt',
+    label: 'Robot, light dirt (turbulence)',
+    group: 'Figures 13–14 — dirt colour',
+    doc: 'mix(white, light brown, turbulence): light, patchy dirt.',
+    model: 'robot',
+    params: { ...WHITE, dirtOn: true, dirtFractal: 'turbulence', dirtContrast: 1.6 },
+  },
+  {
+    id: 'fig13-heavy-dirt',
+    label: 'Robot, heavy dirt (fBm)',
+    group: 'Figures 13–14 — dirt colour',
+    doc: 'mix(white, light brown, fBm): larger, heavier stains.',
+    model: 'robot',
+    params: { ...WHITE, dirtOn: true, dirtFractal: 'fbm', dirtColor: '#7a5a3a', dirtContrast: 3, dirtBias: 0.25 },
+  },
+  {
+    id: 'fig14-light-dirt',
+    label: 'Earring, light dirt (turbulence)',
+    group: 'Figures 13–14 — dirt colour',
+    doc: 'The earring under light turbulence dirt.',
+    model: 'earring',
+    params: { ...WHITE, dirtOn: true, dirtFractal: 'turbulence', dirtContrast: 1.6 },
+  },
+  {
+    id: 'fig14-heavy-dirt',
+    label: 'Earring, heavy dirt (fBm)',
+    group: 'Figures 13–14 — dirt colour',
+    doc: 'The earring under heavy fBm dirt.',
+    model: 'earring',
+    params: { ...WHITE, dirtOn: true, dirtFractal: 'fbm', dirtColor: '#7a5a3a', dirtContrast: 3, dirtBias: 0.25 },
+  },
+  // Figure 15: noise in place of material maps.
+  {
+    id: 'fig15a-roughness',
+    label: '15a: noise as roughness',
+    group: 'Figure 15 — noise into PBR maps',
+    doc: 'Noise in place of the roughness map: some areas polished, some dull — a worn look.',
+    model: 'teapot',
+    params: { ...METAL, roughness: 0.15, roughnessNoiseOn: true, roughnessFractal: 'fbm', roughnessTarget: 0.8, roughnessContrast: 1.5, roughnessBias: 0.5 },
+  },
+  {
+    id: 'fig15b-albedo',
+    label: '15b: noise as albedo',
+    group: 'Figure 15 — noise into PBR maps',
+    doc: 'Noise in place of the albedo map: a dirty look, less convincing on a metal whose albedo only tints its reflections.',
+    model: 'teapot',
+    params: { ...METAL, albedoNoiseOn: true, albedoFractal: 'fbm', albedoContrast: 1, albedoBias: 0.5 },
+  },
+  // Figures 17–19: threshold sweeps of the bump's height function.
+  ...thresholdSweep(17, 'turbulence', [null, 0.3, 0.2, 0.1, 0.05], 'scratches'),
+  ...thresholdSweep(18, 'fbm', [null, 0.3, 0.2, 0.1, 0.05, 0.01], 'corrosion'),
+  ...thresholdSweep(19, 'marble', [null, 0.3, 0.2, 0.1, 0.05], 'cracks'),
+  // Figure 20: metal teapot, bump plus roughness noise.
+  ...(['fbm', 'turbulence', 'marble'] as const).map((f, i) => ({
+    id: `fig20${'abc'[i]}`,
+    label: `20${'abc'[i]}: teapot, ${f}`,
+    group: 'Figure 20 — metal teapot, bump + worn roughness',
+    doc: `PBR metal with a ${f} bump (threshold 0.1) and the same ${f} driving the roughness.`,
+    model: 'teapot',
+    params: {
+      ...METAL,
+      bumpOn: true,
+      bumpFractal: f,
+      bumpThreshold: 0.1,
+      roughnessNoiseOn: true,
+      roughnessFractal: f,
+      roughnessTarget: 0.75,
+      roughnessContrast: f === 'fbm' ? 1 : 1.5,
+      roughnessBias: f === 'fbm' ? 0.5 : 0,
+    },
+  })),
+  // Figure 21: the rusty industrial staircase.
+  {
+    id: 'fig21-rusty-staircase',
+    label: 'Rusty industrial staircase',
+    group: 'Figure 21 — bump with colour',
+    doc: 'fBm corrosion pits filled with rust: the same height drives the bump and the colour, so the rust sits exactly in the pits.',
+    model: 'staircase',
+    params: {
+      materialOverride: true,
+      albedo: '#8c9094',
+      metallic: 0.9,
+      roughness: 0.45,
+      bumpOn: true,
+      bumpFractal: 'fbm',
+      bumpThreshold: 0.05,
+      bumpStrength: 0.08,
+      reliefOn: true,
+      reliefColor: '#6e2f12',
+      reliefSharpness: 12,
+      dirtOn: true,
+      dirtFractal: 'turbulence',
+      dirtColor: '#5a4632',
+      dirtAmount: 0.6,
+      frequency: 5,
+    },
+  },
+  // Our own first impressions.
+  {
+    id: 'weathered-bronze',
+    label: 'Weathered bronze',
+    group: 'Patina looks',
+    doc: 'Bronze with green verdigris in the low spots and polished high points.',
+    model: 'vase',
+    params: {
+      materialOverride: true,
+      albedo: '#c8894f',
+      metallic: 1,
+      roughness: 0.3,
+      bumpOn: true,
+      bumpFractal: 'fbm',
+      bumpThreshold: -0.12,
+      bumpStrength: 0.04,
+      reliefOn: true,
+      reliefColor: '#4f9c84',
+      reliefSharpness: 8,
+      reliefRoughness: 0.8,
+      roughnessNoiseOn: true,
+      roughnessFractal: 'turbulence',
+      roughnessTarget: 0.6,
+      roughnessContrast: 2,
+    },
+  },
+  {
+    id: 'painted-steel-chipped',
+    label: 'Painted steel, chipped',
+    group: 'Patina looks',
+    doc: 'Red paint over steel, chipped where the fBm dips lowest: the bare metal shows in the pits, with crisp edges.',
+    model: 'robot',
+    params: {
+      materialOverride: true,
+      albedo: '#b3261e',
+      metallic: 0,
+      roughness: 0.45,
+      bumpOn: true,
+      bumpFractal: 'fbm',
+      bumpThreshold: -0.18,
+      bumpStrength: 0.06,
+      reliefOn: true,
+      reliefColor: '#b8bcc2',
+      reliefSharpness: 80,
+      reliefRoughness: 0.3,
+      reliefMetallic: 1,
+      frequency: 3,
+    },
   },
 ];
 
 export const PRESET_BY_ID: ReadonlyMap<string, Preset> = new Map(PRESETS.map((p) => [p.id, p]));
+
+/** Every parameter of a preset: the defaults overlaid with its own values. */
+export function presetParams(preset: Preset): Params {
+  return { ...defaults(), ...(preset.params as Params) };
+}

@@ -50,8 +50,8 @@ const NOISE: ParamDef[] = [
     doc: 'Multiplies the frequency after each octave: 2 doubles the detail per octave.',
   },
   {
-    id: 'octaves', group: 'Noise', label: 'Octaves', type: 'number', default: 4, min: 1, max: 8, step: 1, integer: true, uniform: 'u_octaves',
-    doc: 'How many noise layers of rising frequency are summed. Each one adds finer detail and costs one more noise evaluation per pixel.',
+    id: 'octaves', group: 'Noise', label: 'Octaves', type: 'number', default: 4, min: 1, max: 8, step: 1, integer: true, define: 'NOISE_OCTAVES',
+    doc: 'How many noise layers of rising frequency are summed. Each one adds finer detail and costs one more noise evaluation per pixel. It is compiled into the shader (a constant loop the GPU can unroll).',
   },
   {
     id: 'bandLimit', group: 'Noise', label: 'Band-limit octaves', type: 'boolean', default: true, define: 'BAND_LIMIT',
@@ -162,7 +162,7 @@ const BUMP: ParamDef[] = [
     doc: 'h = min(threshold, f). Unclamped, every point is perturbed and the surface looks "polluted" (Figures 17a, 18a, 19a).',
   },
   {
-    id: 'bumpThreshold', group: 'Bump', label: 'Threshold', type: 'number', default: 0.1, min: 0.005, max: 1, step: 0.005, uniform: 'u_bumpThreshold',
+    id: 'bumpThreshold', group: 'Bump', label: 'Threshold', type: 'number', default: 0.1, min: -1, max: 1, step: 0.005, uniform: 'u_bumpThreshold',
     doc: 'Heights above it are flattened; only the valleys below it stay bumped. Lower values give finer, sparser imperfections (0.1 and 0.05 look best in the thesis).',
   },
   {

@@ -22,6 +22,6 @@ export function withDerivedDefines(d: Defines): Defines {
 
 /** Defines that only matter inside the procedural block. */
 const PROCEDURAL_KEYS = new Set([
-  'NOISE_SPACE', 'BAND_LIMIT', 'MARBLE_AXIS', 'DIRT_FRACTAL', 'ROUGHNESS_FRACTAL', 'ALBEDO_FRACTAL', 'METALLIC_FRACTAL',
+  'NOISE_SPACE', 'NOISE_OCTAVES', 'BAND_LIMIT', 'MARBLE_AXIS', 'DIRT_FRACTAL', 'ROUGHNESS_FRACTAL', 'ALBEDO_FRACTAL', 'METALLIC_FRACTAL',
   'BUMP_FRACTAL', 'BUMP_THRESHOLD', 'BUMP_INVERT', 'BUMP_METHOD', 'DEBUG_VIEW',
 ]);

@@ -9,13 +9,19 @@ export class Messages {
     private progress: HTMLElement,
   ) {}
 
-  show(kind: MessageKind, text: string, key?: string): HTMLElement {
+  /**
+   * Shows a message. `key` replaces an earlier message with the same key; `group` lets a caller
+   * clear its own messages (clearGroup); `timeout` (ms) removes a passing notice by itself.
+   */
+  show(kind: MessageKind, text: string, key?: string, options: { group?: string; timeout?: number } = {}): HTMLElement {
     if (key) this.root.querySelector(`[data-key="${CSS.escape(key)}"]`)?.remove();
     const el = document.createElement('div');
     el.className = `message ${kind}`;
     el.setAttribute('role', kind === 'error' ? 'alert' : 'status');
     el.dataset.kind = kind;
     if (key) el.dataset.key = key;
+    if (options.group) el.dataset.group = options.group;
+    if (options.timeout) setTimeout(() => el.remove(), options.timeout);
     const body = document.createElement('span');
     body.className = 'message-text';
     body.textContent = text;
@@ -32,6 +38,10 @@ export class Messages {
 
   clear(kind?: MessageKind): void {
     for (const el of this.root.querySelectorAll<HTMLElement>('.message')) if (!kind || el.dataset.kind === kind) el.remove();
+  }
+
+  clearGroup(group: string): void {
+    for (const el of this.root.querySelectorAll<HTMLElement>('.message')) if (el.dataset.group === group) el.remove();
   }
 
   setProgress(fraction: number | null, label = ''): void {

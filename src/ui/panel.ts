@@ -1,30 +1,196 @@
-// The control panel, generated from the parameter schema: one folder per group, one control per
-// parameter, its doc text as the tooltip. A new schema entry needs no UI code here.
+// The control panel, generated from the parameter schema: one folder per group (groups named
+// "<Word> <n>", like "Light 1", are gathered in a "<Word>s" folder), one control per parameter,
+// each with its label and its doc text (tooltip, screen-reader description, and a help line shown
+// while the control has focus or always with "Show explanations"). Every folder has a reset
+// button; folders remember whether they are open (localStorage). A new schema entry needs no UI
+// code here.
 
 import GUI, { type Controller } from 'lil-gui';
 import { PARAMS, type ParamDef, type Params } from '../params/schema';
 import type { ParamStore } from '../params/store';
+import { FrameMonitor } from './monitor';
+
+export interface PanelActions {
+  copyLink(): void;
+  savePng(scale: number): void;
+  exportSettings(): void;
+  importSettings(): void;
+  resetAll(): void;
+  resetGroup(ids: readonly string[]): void;
+}
+
+export interface PanelOptions {
+  container: HTMLElement;
+  /** Start with the whole panel collapsed (phone-sized screens). */
+  startClosed: boolean;
+  storage?: Storage | null;
+}
+
+const STORAGE_KEY = 'patina.panel.v1';
+
+interface Remembered {
+  open: Record<string, boolean>;
+  explain: boolean;
+}
+
+function readRemembered(storage: Storage | null | undefined): Remembered {
+  try {
+    const raw = storage?.getItem(STORAGE_KEY);
+    const data = raw ? (JSON.parse(raw) as Partial<Remembered>) : {};
+    const open: Record<string, boolean> = {};
+    if (data.open && typeof data.open === 'object') for (const [k, v] of Object.entries(data.open)) if (typeof v === 'boolean') open[k] = v;
+    return { open, explain: data.explain === true };
+  } catch {
+    return { open: {}, explain: false };
+  }
+}
+
+/** "Light 2" → "Lights"; other groups are top-level folders. */
+export function parentGroup(group: string): string | null {
+  const m = /^(.*\S)\s+\d+$/.exec(group);
+  return m ? `${m[1]}s` : null;
+}
+
+let helpCounter = 0;
 
 export class Panel {
   readonly gui: GUI;
+  readonly monitor: FrameMonitor;
   private proxy: Record<string, unknown> = {};
   private controllers = new Map<string, Controller[]>();
+  private helps = new Map<string, HTMLElement>();
+  private remembered: Remembered;
   private unsubscribe: () => void;
+  private pngScale = { scale: 1 };
 
-  constructor(private store: ParamStore, container?: HTMLElement) {
-    this.gui = new GUI({ title: 'Patina controls', container, width: 290 });
+  constructor(
+    private store: ParamStore,
+    private actions: PanelActions,
+    private options: PanelOptions,
+  ) {
+    this.remembered = readRemembered(options.storage);
+    this.gui = new GUI({ title: 'Controls', container: options.container, width: 300 });
+    this.gui.domElement.id = 'controls';
+    this.gui.domElement.classList.add('patina-panel');
+    this.gui.domElement.classList.toggle('show-help', this.remembered.explain);
+    this.gui.$title.setAttribute('title', 'Show or hide the controls (key H hides the whole panel)');
+
+    const monitorEl = document.createElement('div');
+    monitorEl.className = 'patina-monitor';
+    this.gui.$children.append(monitorEl);
+    this.monitor = new FrameMonitor(monitorEl);
+
+    const hint = document.createElement('p');
+    hint.className = 'patina-hint';
+    hint.textContent = 'Each control explains itself while it has focus. H hides the panel.';
+    this.gui.$children.append(hint);
+
+    const explain = { explain: this.remembered.explain };
+    this.gui
+      .add(explain, 'explain')
+      .name('Show explanations')
+      .onChange((on: boolean) => {
+        this.gui.domElement.classList.toggle('show-help', on);
+        this.remembered.explain = on;
+        this.save();
+      });
+
+    this.buildShareFolder();
+    this.buildParamFolders();
+
+    const resetAll = this.gui.add({ reset: () => this.actions.resetAll() }, 'reset').name('Reset all');
+    resetAll.domElement.classList.add('patina-reset-all');
+    resetAll.domElement.title = 'Every parameter back to its default (the model and the camera stay)';
+
+    this.gui.domElement.addEventListener('focusin', (e) => this.showHelpFor(e.target as Element));
+    this.gui.onOpenClose((changed) => {
+      if (changed === this.gui) return;
+      const path = changed.domElement.dataset.path;
+      if (!path) return;
+      this.remembered.open[path] = !changed._closed;
+      this.save();
+    });
+    if (options.startClosed) this.gui.close();
+
+    this.sync(store.peek(), null);
+    this.unsubscribe = store.subscribe((changed, params) => this.sync(params, changed));
+  }
+
+  private save(): void {
+    try {
+      this.options.storage?.setItem(STORAGE_KEY, JSON.stringify(this.remembered));
+    } catch {
+      /* storage full or blocked: the panel still works, it just forgets */
+    }
+  }
+
+  private folder(parent: GUI, title: string, path: string, openByDefault: boolean): GUI {
+    const f = parent.addFolder(title);
+    f.domElement.dataset.path = path;
+    f.domElement.classList.add('patina-folder');
+    const open = this.remembered.open[path] ?? openByDefault;
+    if (!open) f.close();
+    return f;
+  }
+
+  private buildShareFolder(): void {
+    const f = this.folder(this.gui, 'Share & save', 'Share & save', false);
+    const a = this.actions;
+    const describe = (c: Controller, text: string): Controller => {
+      this.attachHelp(c, [c], `share-${helpCounter++}`, text);
+      return c;
+    };
+    describe(f.add({ copy: () => a.copyLink() }, 'copy').name('Copy link'), 'Copies a link that reopens exactly this picture: every changed parameter, the model and the camera.');
+    describe(
+      f.add(this.pngScale, 'scale', { '1× (canvas size)': 1, '2×': 2, '4×': 4 }).name('PNG size'),
+      'Screenshots are rendered again off-screen at this multiple of the canvas size, not upscaled.',
+    );
+    describe(f.add({ save: () => a.savePng(this.pngScale.scale) }, 'save').name('Save PNG'), 'Downloads the view as a PNG named after the model and the preset.');
+    describe(f.add({ exp: () => a.exportSettings() }, 'exp').name('Export settings'), 'Downloads every parameter, the model and the camera as a JSON file.');
+    describe(f.add({ imp: () => a.importSettings() }, 'imp').name('Import settings…'), 'Reads a JSON file saved with Export settings. Values out of range are clamped; anything else wrong rejects the file.');
+  }
+
+  private buildParamFolders(): void {
     const folders = new Map<string, GUI>();
+    const groupIds = new Map<string, string[]>();
+    for (const def of PARAMS) {
+      const ids = groupIds.get(def.group) ?? [];
+      ids.push(def.id);
+      groupIds.set(def.group, ids);
+    }
+    const firstGroup = PARAMS[0]?.group;
+    const resetButtons = new Map<GUI, () => void>();
     for (const def of PARAMS) {
       let folder = folders.get(def.group);
       if (!folder) {
-        folder = this.gui.addFolder(def.group);
-        if (def.group.startsWith('Light')) folder.close();
+        const parentName = parentGroup(def.group);
+        let parent = this.gui;
+        let path = def.group;
+        if (parentName) {
+          let p = folders.get(`\u0000${parentName}`);
+          if (!p) {
+            p = this.folder(this.gui, parentName, parentName, false);
+            folders.set(`\u0000${parentName}`, p);
+          }
+          parent = p;
+          path = `${parentName}/${def.group}`;
+        }
+        folder = this.folder(parent, def.group, path, !parentName && def.group === firstGroup);
+        folder.domElement.dataset.group = def.group;
         folders.set(def.group, folder);
+        const ids = groupIds.get(def.group)!;
+        const group = def.group;
+        // The reset button goes last: add it once all of the group's controls exist.
+        const f = folder;
+        resetButtons.set(f, () => {
+          const c = f.add({ reset: () => this.actions.resetGroup(ids) }, 'reset').name(`Reset ${group}`);
+          c.domElement.classList.add('patina-reset');
+          c.domElement.title = `The ${group} parameters back to their defaults`;
+        });
       }
       this.addControl(folder, def);
     }
-    this.sync(store.peek());
-    this.unsubscribe = store.subscribe((_changed, params) => this.sync(params));
+    for (const add of resetButtons.values()) add();
   }
 
   private addControl(folder: GUI, def: ParamDef): void {
@@ -59,15 +225,36 @@ export class Panel {
     }
     for (const c of ctrls) {
       if (def.type !== 'vec3') c.name(def.label);
-      c.domElement.title = def.doc;
       c.domElement.dataset.param = def.id;
     }
+    this.attachHelp(ctrls[ctrls.length - 1], ctrls, def.id, def.doc);
     this.controllers.set(def.id, ctrls);
   }
 
-  /** Reflects store values (changed by URL, API or presets) in the controls. */
-  private sync(params: Readonly<Params>): void {
+  /** Tooltip, aria-describedby and a help line after `after`. */
+  private attachHelp(after: Controller, ctrls: Controller[], key: string, doc: string): void {
+    const help = document.createElement('p');
+    help.className = 'patina-help';
+    help.id = `help-${key.replace(/[^a-zA-Z0-9_-]/g, '_')}`;
+    help.textContent = doc;
+    after.domElement.after(help);
+    for (const c of ctrls) {
+      c.domElement.title = doc;
+      c.domElement.dataset.help = help.id;
+      for (const el of c.domElement.querySelectorAll('input, select, button')) el.setAttribute('aria-describedby', help.id);
+    }
+    this.helps.set(help.id, help);
+  }
+
+  private showHelpFor(target: Element): void {
+    const id = target.closest<HTMLElement>('[data-help]')?.dataset.help;
+    for (const [hid, el] of this.helps) el.classList.toggle('active', hid === id);
+  }
+
+  /** Reflects store values (changed by URL, API, presets, resets) in the controls. */
+  private sync(params: Readonly<Params>, changed: ReadonlySet<string> | null): void {
     for (const def of PARAMS) {
+      if (changed && !changed.has(def.id)) continue;
       const v = params[def.id];
       if (def.type === 'vec3') (v as number[]).forEach((x, i) => (this.proxy[`${def.id}.${'xyz'[i]}`] = x));
       else this.proxy[def.id] = v;
@@ -75,8 +262,13 @@ export class Panel {
     }
   }
 
+  get hidden(): boolean {
+    return this.gui._hidden;
+  }
+
   dispose(): void {
     this.unsubscribe();
+    this.monitor.dispose();
     this.gui.destroy();
   }
 }

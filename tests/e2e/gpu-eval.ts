@@ -5,7 +5,7 @@
 // resolveIncludes() takes; evalFragment() builds a fragment shader whose `u_mode` uniform selects
 // one vec4 expression of p. Browser side: gpuEvaluate() (run through page.evaluate) compiles the
 // programs, uploads each point set as an RGBA32F texture (one texel per point, xyz = p), draws a
-// full-screen triangle into an RGBA32F framebuffer (EXT_color_buffer_float) once per
+// full-screen triangle into an RGBA32F framebuffer (EXT_color_buffer_float) once per job
 // (program, mode, point set), and returns the readPixels(FLOAT) results base64-encoded (exact).
 // compare() measures a GPU result against expected values; non-finite values count as infinite error.
 
@@ -67,7 +67,8 @@ export function evalFragment(spec: FragmentSpec, sources: Readonly<Record<string
 export interface GpuProgram {
   readonly name: string;
   readonly fragment: string;
-  readonly modes: number;
+  /** what to draw: u_mode and the index of the point set, one readback each */
+  readonly jobs: readonly (readonly [mode: number, pointSet: number])[];
 }
 
 export interface GpuEvalArgs {
@@ -79,13 +80,16 @@ export interface GpuEvalArgs {
 
 export interface GpuEvalResult {
   readonly renderer: string;
-  /** base64 of the float32 results: [program][mode][pointSet] */
-  readonly results: string[][][];
+  /** milliseconds spent compiling + linking, and drawing + reading back */
+  readonly ms: { readonly compile: number; readonly draw: number };
+  /** base64 of the float32 results: [program][job] */
+  readonly results: string[][];
 }
 
 /** Runs in the browser (self-contained: page.evaluate serialises it). Throws with the info log on compile errors. */
 export function gpuEvaluate(args: GpuEvalArgs): GpuEvalResult {
   const { programs, pointSets, size } = args;
+  const t0 = performance.now();
   const canvas = document.createElement('canvas');
   canvas.width = size;
   canvas.height = size;
@@ -116,6 +120,8 @@ export function gpuEvaluate(args: GpuEvalArgs): GpuEvalResult {
     return prog;
   });
 
+  for (const prog of linked) gl.getProgramParameter(prog, gl.LINK_STATUS); // (compiled by now)
+  const t1 = performance.now();
   const pointTextures = pointSets.map((pts) => {
     const t = gl.createTexture();
     gl.bindTexture(gl.TEXTURE_2D, t);
@@ -148,26 +154,20 @@ export function gpuEvaluate(args: GpuEvalArgs): GpuEvalResult {
     gl.useProgram(prog);
     gl.uniform1i(gl.getUniformLocation(prog, 'u_points'), 0);
     const modeLoc = gl.getUniformLocation(prog, 'u_mode');
-    const perMode: string[][] = [];
-    for (let m = 0; m < p.modes; m++) {
-      gl.uniform1i(modeLoc, m);
-      const perSet: string[] = [];
-      for (const tex of pointTextures) {
-        gl.activeTexture(gl.TEXTURE0);
-        gl.bindTexture(gl.TEXTURE_2D, tex);
-        gl.clearColor(1e30, 1e30, 1e30, 1e30); // an undrawn texel cannot pass
-        gl.clear(gl.COLOR_BUFFER_BIT);
-        gl.drawArrays(gl.TRIANGLES, 0, 3);
-        gl.readPixels(0, 0, size, size, gl.RGBA, gl.FLOAT, buf);
-        perSet.push(toBase64(buf));
-      }
-      perMode.push(perSet);
-    }
-    return perMode;
+    gl.activeTexture(gl.TEXTURE0);
+    return p.jobs.map(([mode, set]) => {
+      gl.uniform1i(modeLoc, mode);
+      gl.bindTexture(gl.TEXTURE_2D, pointTextures[set]);
+      gl.clearColor(1e30, 1e30, 1e30, 1e30); // an undrawn texel cannot pass
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      gl.readPixels(0, 0, size, size, gl.RGBA, gl.FLOAT, buf);
+      return toBase64(buf);
+    });
   });
   const err = gl.getError();
   if (err !== gl.NO_ERROR) throw new Error(`GL error 0x${err.toString(16)}`);
-  return { renderer, results };
+  return { renderer, ms: { compile: t1 - t0, draw: performance.now() - t1 }, results };
 }
 
 /** Decodes one gpuEvaluate result. */
@@ -178,10 +178,10 @@ export function decodeFloats(b64: string): Float32Array {
   return new Float32Array(copy.buffer);
 }
 
-/** Runs gpuEvaluate on the page and decodes the results: [program][mode][pointSet]. */
-export async function evaluateOnGpu(page: Page, args: GpuEvalArgs): Promise<{ renderer: string; results: Float32Array[][][] }> {
+/** Runs gpuEvaluate on the page and decodes the results: [program][job]. */
+export async function evaluateOnGpu(page: Page, args: GpuEvalArgs): Promise<{ renderer: string; ms: GpuEvalResult['ms']; results: Float32Array[][] }> {
   const res = await page.evaluate(gpuEvaluate, args);
-  return { renderer: res.renderer, results: res.results.map((modes) => modes.map((sets) => sets.map(decodeFloats))) };
+  return { renderer: res.renderer, ms: res.ms, results: res.results.map((jobs) => jobs.map(decodeFloats)) };
 }
 
 export interface Stats {

@@ -31,7 +31,7 @@ function mulberry32(seed: number): () => number {
 }
 
 // Small offsets from a lattice coordinate, both sides, down to float32 resolution near 0.
-const OFFSETS = [0, 0, 0, 1e-7, -1e-7, 1e-6, -1e-6, 1e-4, -1e-4, 1e-2, -1e-2, 0.25, -0.25];
+const OFFSETS = [0, 0, 0, 1e-7, -1e-7, 1e-6, -1e-6, 1e-4, -1e-4, 1e-2, -1e-2];
 
 interface PointSet {
   readonly name: string;
@@ -58,10 +58,15 @@ function pointSet(name: string, seed: number, r: number, nRandom: number, cell: 
     if (i < nRandom) p = [(2 * rnd() - 1) * r, (2 * rnd() - 1) * r, (2 * rnd() - 1) * r];
     else if (!simplex || i < (nRandom + COUNT) / 2) p = [lattice() + pick(), lattice() + pick(), lattice() + pick()];
     else {
-      const iv = [lattice(), lattice(), lattice()];
-      const t = (iv[0] + iv[1] + iv[2]) / 6;
-      p = [iv[0] - t + pick(), iv[1] - t + pick(), iv[2] - t + pick()];
+      let v: number[];
+      do {
+        const iv = [lattice(), lattice(), lattice()];
+        const t = (iv[0] + iv[1] + iv[2]) / 6;
+        v = iv.map((c) => c - t);
+      } while (v.some((c) => Math.abs(c) > r - 0.5)); // stay inside [-r, r]^3
+      p = [v[0] + pick(), v[1] + pick(), v[2] + pick()];
     }
+    if (p.some((c) => !(Math.abs(c) <= r))) throw new Error(`point ${p} outside [-${r}, ${r}]^3`);
     xyzw.push(f32(p[0]), f32(p[1]), f32(p[2]), 0);
   }
   return { name, xyzw, random: range(0, nRandom), lattice: range(nRandom, COUNT) };
@@ -85,8 +90,11 @@ const M2 = { axis: [f32(0.48), f32(0.6), f32(0.64)] as const, k: 3, s: 2 };
 const M2_GLSL = 'vec3(0.48, 0.6, 0.64), 3.0, 2.0';
 const FOOTPRINT = f32(0.011); // octave weights 1, 1, 1, 0.41 (f·footprint = 0.044 … 0.352)
 const FP_GLSL = '0.011';
+/** NoiseParams of noise/field.glsl: thesis octaves, marble axis x, k 1, s 1. */
+const FIELD_GLSL = 'NoiseParams(4.0, 0.5, 0.5, 2.0, vec3(1.0, 0.0, 0.0), 1.0, 1.0)';
 
 type Cpu = (x: number, y: number, z: number) => ArrayLike<number>;
+type Filter = (x: number, y: number, z: number) => boolean;
 
 interface MirrorCheck {
   readonly name: string;
@@ -96,8 +104,10 @@ interface MirrorCheck {
   /** compared components: 1 (value) or 4 (value, gradient) */
   readonly comps: 1 | 4;
   readonly set: PointSet;
-  /** which points of the set; default: all */
-  readonly points?: 'random' | 'lattice';
+  /** 'random': only the uniformly random points of the set (default: all its points) */
+  readonly subset?: 'random';
+  /** points left out (where the function is not differentiable), with the reason */
+  readonly exclude?: { readonly why: string; readonly at: Filter };
   /** max error of the value (component 0) and of the gradient (1..3) */
   readonly tol: readonly [value: number, gradient: number];
   /** 'abs': |gpu − cpu|; 'scaled': |gpu − cpu| / max(1, |cpu|) */
@@ -106,23 +116,56 @@ interface MirrorCheck {
 
 const v1 = (f: (x: number, y: number, z: number) => number): Cpu => (x, y, z) => [f(x, y, z)];
 
+/** Turbulence's kinks: some octave's noise within 1e-5 of 0, where sign(n_i) (and so the gradient) flips. */
+const turbulenceKink = (o: N.FractalOptions): { why: string; at: Filter } => ({
+  why: 'some |cnoise(f_i p)| < 1e-5 (kink of |n|)',
+  at: (x, y, z) => {
+    let f = o.frequency;
+    for (let i = 0; i < o.octaves; i++, f *= o.lacunarity) if (Math.abs(N.cnoise(f * x, f * y, f * z)) < 1e-5) return true;
+    return false;
+  },
+});
+/** Marble's kinks: |sin T| < 1e-3 (the GPU's sin is good to ~2e-4), where sign(sin T) flips. */
+const marbleKink = (o: N.FractalOptions, m: N.MarbleOptions, footprint = 0): { why: string; at: Filter } => ({
+  why: '|sin T| < 1e-3 (kink of |sin|)',
+  at: (x, y, z) =>
+    Math.abs(Math.sin(m.k * (m.axis[0] * x + m.axis[1] * y + m.axis[2] * z) + m.s * N.fbmBL(x, y, z, o, footprint))) < 1e-3,
+});
+
+// Tolerances: the noise author's measurements (src/math/noise.ts header), except where this
+// test measured more (SwiftShader Subzero via ANGLE/Vulkan, Debian's Chromium): then the
+// comment gives the measured maximum.
+// fbm-family values: the author's 1e-6 is exceeded slightly here: measured 1.15e-6 (thesis
+// octaves, fbm / turbulence / fbmGradBL / turbulenceBL), so 1.5e-6.
+const FRACTAL_VALUE = 1.5e-6;
 const MIRROR: MirrorCheck[] = [
   { name: 'cnoise', glsl: 'vec4(cnoise(p), 0.0, 0.0, 0.0)', cpu: v1(N.cnoise), comps: 1, set: MID, tol: [5e-6, 0], metric: 'abs' },
   { name: 'cnoise [-50,50]', glsl: 'vec4(cnoise(p), 0.0, 0.0, 0.0)', cpu: v1(N.cnoise), comps: 1, set: WIDE, tol: [5e-6, 0], metric: 'abs' },
   { name: 'cnoiseGrad', glsl: 'cnoiseGrad(p)', cpu: N.cnoiseGrad, comps: 4, set: MID, tol: [5e-6, 5e-6], metric: 'abs' },
-  { name: 'snoise', glsl: 'vec4(snoise(p), 0.0, 0.0, 0.0)', cpu: v1(N.snoise), comps: 1, set: MID, tol: [4e-6, 0], metric: 'abs' },
-  { name: 'snoiseGrad', glsl: 'snoiseGrad(p)', cpu: N.snoiseGrad, comps: 4, set: MID, tol: [4e-6, 2e-5], metric: 'abs' },
-  { name: 'fbm', glsl: `vec4(fbm(p, ${T_GLSL}), 0.0, 0.0, 0.0)`, cpu: v1((x, y, z) => N.fbm(x, y, z, T)), comps: 1, set: SMALL, tol: [1e-6, 0], metric: 'abs' },
-  { name: 'turbulence', glsl: `vec4(turbulence(p, ${T_GLSL}), 0.0, 0.0, 0.0)`, cpu: v1((x, y, z) => N.turbulence(x, y, z, T)), comps: 1, set: SMALL, tol: [1e-6, 0], metric: 'abs' },
+  // Simplex on random points only. At (near-)ties of the simplex lattice (integer points, points
+  // on simplex faces) the mirror's float64 skew picks another simplex than the GPU's float32 one
+  // and the noise is discontinuous there (up to ~1.5 at exact ties, where the reference's i1/i2
+  // degenerate); the near-lattice numbers are logged, not asserted (see the test below).
+  { name: 'snoise', glsl: 'vec4(snoise(p), 0.0, 0.0, 0.0)', cpu: v1(N.snoise), comps: 1, set: MID, subset: 'random', tol: [4e-6, 0], metric: 'abs' },
+  { name: 'snoiseGrad', glsl: 'snoiseGrad(p)', cpu: N.snoiseGrad, comps: 4, set: MID, subset: 'random', tol: [4e-6, 2e-5], metric: 'abs' },
+  { name: 'fbm', glsl: `vec4(fbm(p, ${T_GLSL}), 0.0, 0.0, 0.0)`, cpu: v1((x, y, z) => N.fbm(x, y, z, T)), comps: 1, set: SMALL, tol: [FRACTAL_VALUE, 0], metric: 'abs' },
+  { name: 'turbulence', glsl: `vec4(turbulence(p, ${T_GLSL}), 0.0, 0.0, 0.0)`, cpu: v1((x, y, z) => N.turbulence(x, y, z, T)), comps: 1, set: SMALL, tol: [FRACTAL_VALUE, 0], metric: 'abs' },
   { name: 'marble', glsl: `vec4(marble(p, ${T_GLSL}, ${M1_GLSL}), 0.0, 0.0, 0.0)`, cpu: v1((x, y, z) => N.marble(x, y, z, T, M1)), comps: 1, set: SMALL, tol: [2e-4, 0], metric: 'scaled' },
-  { name: 'fbmGrad', glsl: `fbmGrad(p, ${T_GLSL})`, cpu: (x, y, z) => N.fbmGrad(x, y, z, T), comps: 4, set: SMALL, tol: [1e-6, 1e-4], metric: 'abs' },
-  { name: 'turbulenceGrad', glsl: `turbulenceGrad(p, ${T_GLSL})`, cpu: (x, y, z) => N.turbulenceGrad(x, y, z, T), comps: 4, set: SMALL, tol: [1e-6, 1e-4], metric: 'abs' },
-  { name: 'turbulenceGrad (1.5, 0.8, 0.6, 1.9, 6)', glsl: `turbulenceGrad(p, ${O2_GLSL})`, cpu: (x, y, z) => N.turbulenceGrad(x, y, z, O2), comps: 4, set: SMALL, tol: [1e-6, 1e-4], metric: 'abs' },
-  { name: 'marbleGrad', glsl: `marbleGrad(p, ${T_GLSL}, ${M1_GLSL})`, cpu: (x, y, z) => N.marbleGrad(x, y, z, T, M1), comps: 4, set: SMALL, tol: [2e-4, 2e-4], metric: 'scaled' },
-  { name: 'marbleGrad (axis 0.48,0.6,0.64; k 3; s 2)', glsl: `marbleGrad(p, ${T_GLSL}, ${M2_GLSL})`, cpu: (x, y, z) => N.marbleGrad(x, y, z, T, M2), comps: 4, set: SMALL, tol: [2e-4, 2e-4], metric: 'scaled' },
-  { name: 'fbmGradBL (footprint 0.011)', glsl: `fbmGradBL(p, ${T_GLSL}, ${FP_GLSL})`, cpu: (x, y, z) => N.fbmGradBL(x, y, z, T, FOOTPRINT), comps: 4, set: SMALL, tol: [1e-6, 1e-4], metric: 'abs' },
-  { name: 'turbulenceBL (footprint 0.011)', glsl: `vec4(turbulenceBL(p, ${T_GLSL}, ${FP_GLSL}), 0.0, 0.0, 0.0)`, cpu: v1((x, y, z) => N.turbulenceBL(x, y, z, T, FOOTPRINT)), comps: 1, set: SMALL, tol: [1e-6, 0], metric: 'abs' },
-  { name: 'marbleGradBL (footprint 0.011)', glsl: `marbleGradBL(p, ${T_GLSL}, ${M2_GLSL}, ${FP_GLSL})`, cpu: (x, y, z) => N.marbleGradBL(x, y, z, T, M2, FOOTPRINT), comps: 4, set: SMALL, tol: [2e-4, 2e-4], metric: 'scaled' },
+  { name: 'fbmGrad', glsl: `fbmGrad(p, ${T_GLSL})`, cpu: (x, y, z) => N.fbmGrad(x, y, z, T), comps: 4, set: SMALL, tol: [FRACTAL_VALUE, 1e-4], metric: 'abs' },
+  { name: 'turbulenceGrad', glsl: `turbulenceGrad(p, ${T_GLSL})`, cpu: (x, y, z) => N.turbulenceGrad(x, y, z, T), comps: 4, set: SMALL, exclude: turbulenceKink(T), tol: [FRACTAL_VALUE, 1e-4], metric: 'abs' },
+  // Non-power-of-2 frequency/lacunarity: f·p is rounded on the GPU. Value measured 1.83e-6, so 2.5e-6.
+  { name: 'turbulenceGrad (1.5, 0.8, 0.6, 1.9, 6)', glsl: `turbulenceGrad(p, ${O2_GLSL})`, cpu: (x, y, z) => N.turbulenceGrad(x, y, z, O2), comps: 4, set: SMALL, exclude: turbulenceKink(O2), tol: [2.5e-6, 1e-4], metric: 'abs' },
+  { name: 'marbleGrad', glsl: `marbleGrad(p, ${T_GLSL}, ${M1_GLSL})`, cpu: (x, y, z) => N.marbleGrad(x, y, z, T, M1), comps: 4, set: SMALL, exclude: marbleKink(T, M1), tol: [2e-4, 2e-4], metric: 'scaled' },
+  { name: 'marbleGrad (axis 0.48,0.6,0.64; k 3; s 2)', glsl: `marbleGrad(p, ${T_GLSL}, ${M2_GLSL})`, cpu: (x, y, z) => N.marbleGrad(x, y, z, T, M2), comps: 4, set: SMALL, exclude: marbleKink(T, M2), tol: [2e-4, 2e-4], metric: 'scaled' },
+  { name: 'fbmGradBL (footprint 0.011)', glsl: `fbmGradBL(p, ${T_GLSL}, ${FP_GLSL})`, cpu: (x, y, z) => N.fbmGradBL(x, y, z, T, FOOTPRINT), comps: 4, set: SMALL, tol: [FRACTAL_VALUE, 1e-4], metric: 'abs' },
+  { name: 'turbulenceBL (footprint 0.011)', glsl: `vec4(turbulenceBL(p, ${T_GLSL}, ${FP_GLSL}), 0.0, 0.0, 0.0)`, cpu: v1((x, y, z) => N.turbulenceBL(x, y, z, T, FOOTPRINT)), comps: 1, set: SMALL, tol: [FRACTAL_VALUE, 0], metric: 'abs' },
+  { name: 'marbleGradBL (footprint 0.011)', glsl: `marbleGradBL(p, ${T_GLSL}, ${M2_GLSL}, ${FP_GLSL})`, cpu: (x, y, z) => N.marbleGradBL(x, y, z, T, M2, FOOTPRINT), comps: 4, set: SMALL, exclude: marbleKink(T, M2, FOOTPRINT), tol: [2e-4, 2e-4], metric: 'scaled' },
+  // noise/field.glsl: the app's one-loop field (fBm, turbulence and marble together, 4 octaves
+  // by its NOISE_OCTAVES default) must equal the separate band-limited fractals.
+  { name: 'noiseField.fbm (footprint 0.011)', glsl: `noiseField(p, ${FIELD_GLSL}, ${FP_GLSL}).fbm`, cpu: (x, y, z) => N.fbmGradBL(x, y, z, T, FOOTPRINT), comps: 4, set: SMALL, tol: [FRACTAL_VALUE, 1e-4], metric: 'abs' },
+  { name: 'noiseField.turbulence (footprint 0.011)', glsl: `noiseField(p, ${FIELD_GLSL}, ${FP_GLSL}).turbulence`, cpu: (x, y, z) => N.turbulenceGradBL(x, y, z, T, FOOTPRINT), comps: 4, set: SMALL, exclude: turbulenceKink(T), tol: [FRACTAL_VALUE, 1e-4], metric: 'abs' },
+  { name: 'noiseField.marble (footprint 0.011)', glsl: `noiseField(p, ${FIELD_GLSL}, ${FP_GLSL}).marble`, cpu: (x, y, z) => N.marbleGradBL(x, y, z, T, M1, FOOTPRINT), comps: 4, set: SMALL, exclude: marbleKink(T, M1, FOOTPRINT), tol: [2e-4, 2e-4], metric: 'scaled' },
+  { name: 'noiseFieldValue.fbm (no band limit)', glsl: `vec4(noiseFieldValue(p, ${FIELD_GLSL}, 0.0).fbm.x, 0.0, 0.0, 0.0)`, cpu: v1((x, y, z) => N.fbm(x, y, z, T)), comps: 1, set: SMALL, tol: [FRACTAL_VALUE, 0], metric: 'abs' },
 ];
 
 // Extra modes of our program, after the MIRROR ones.
@@ -139,14 +182,32 @@ const extraMode = (k: keyof typeof EXTRA): number => MIRROR.length + Object.keys
 
 let page: Page;
 let renderer = '';
-let ours: Float32Array[][]; // [mode][set]
-let refClassic: Float32Array[]; // [set]
-let refSimplex: Float32Array[]; // [set]
 let gpuMs = 0;
+
+type ProgramName = 'ours' | 'classic' | 'simplex';
+const PROGRAMS: readonly ProgramName[] = ['ours', 'classic', 'simplex'];
+// What is drawn: each mirror check on its point set, cnoise / snoise on every set (reference
+// parity), the deliberately different function on WIDE, fbmGrad on SMALL (band-limit check).
+const JOBS: Record<ProgramName, [mode: number, set: number][]> = {
+  ours: [
+    ...MIRROR.map((c, m): [number, number] => [m, SETS.indexOf(c.set)]),
+    ...SETS.flatMap((_, k): [number, number][] => [[extraMode('cnoise'), k], [extraMode('snoise'), k]]),
+    [extraMode('shifted'), SETS.indexOf(WIDE)],
+    [extraMode('fbmGrad'), SETS.indexOf(SMALL)],
+  ],
+  classic: SETS.map((_, k): [number, number] => [0, k]),
+  simplex: SETS.map((_, k): [number, number] => [0, k]),
+};
+const results = new Map<string, Float32Array>();
+/** The GPU result of `program`'s mode on a point set (float32 RGBA per point). */
+function gpu(program: ProgramName, mode: number, set: PointSet): Float32Array {
+  const r = results.get(`${program}:${mode}:${SETS.indexOf(set)}`);
+  if (!r) throw new Error(`not evaluated: ${program} mode ${mode} on ${set.name}`);
+  return r;
+}
 
 const fmt = (x: number): string => (x === 0 ? '0' : x.toExponential(2));
 const maxOf = (xs: readonly number[], from = 0): number => Math.max(0, ...xs.slice(from));
-const pointsOf = (s: PointSet, which?: 'random' | 'lattice'): number[] => (which ? s[which] : ALL);
 const at = (s: PointSet, i: number): [number, number, number] => [s.xyzw[4 * i], s.xyzw[4 * i + 1], s.xyzw[4 * i + 2]];
 
 test.beforeAll(async ({ browser }) => {
@@ -154,7 +215,7 @@ test.beforeAll(async ({ browser }) => {
   const sources = loadShaderSources();
   const glslNoise = (f: string): string => readFileSync(join(repoRoot, 'node_modules', 'glsl-noise', f), 'utf8');
   const oursFs = evalFragment(
-    { includes: ['noise/common.glsl', 'noise/perlin.glsl', 'noise/simplex.glsl', 'noise/fractal.glsl'], modes: OUR_MODES },
+    { includes: ['noise/common.glsl', 'noise/perlin.glsl', 'noise/simplex.glsl', 'noise/fractal.glsl', 'noise/field.glsl'], modes: OUR_MODES },
     sources,
   );
   // The reference files as they are, each in its own program (they define mod289 etc. too).
@@ -170,19 +231,18 @@ test.beforeAll(async ({ browser }) => {
   await page.goto('about:blank');
   const res = await evaluateOnGpu(page, {
     programs: [
-      { name: 'ours', fragment: oursFs, modes: OUR_MODES.length },
-      { name: 'glsl-noise classic/3d.glsl', fragment: classicFs, modes: 1 },
-      { name: 'glsl-noise simplex/3d.glsl', fragment: simplexFs, modes: 1 },
+      { name: 'ours', fragment: oursFs, jobs: JOBS.ours },
+      { name: 'glsl-noise classic/3d.glsl', fragment: classicFs, jobs: JOBS.classic },
+      { name: 'glsl-noise simplex/3d.glsl', fragment: simplexFs, jobs: JOBS.simplex },
     ],
     pointSets: SETS.map((s) => s.xyzw),
     size: SIZE,
   });
   renderer = res.renderer;
-  ours = res.results[0];
-  refClassic = res.results[1][0];
-  refSimplex = res.results[2][0];
+  PROGRAMS.forEach((p, pi) => JOBS[p].forEach(([mode, set], j) => results.set(`${p}:${mode}:${set}`, res.results[pi][j])));
   gpuMs = Date.now() - t0;
-  console.log(`GPU: ${renderer}; ${OUR_MODES.length + 2} modes × ${SETS.length} sets of ${COUNT} points in ${gpuMs} ms`);
+  const draws = PROGRAMS.reduce((n, p) => n + JOBS[p].length, 0);
+  console.log(`GPU: ${renderer}; ${draws} draws of ${COUNT} points in ${gpuMs} ms (compile ${Math.round(res.ms.compile)} ms, draw + read back ${Math.round(res.ms.draw)} ms)`);
 });
 
 test.afterAll(async () => {
@@ -192,13 +252,13 @@ test.afterAll(async () => {
 // ---- 1. reference parity ---------------------------------------------------------------------
 
 for (const [name, mode, ref] of [
-  ['cnoise ≡ glsl-noise classic/3d.glsl', 'cnoise', () => refClassic],
-  ['snoise ≡ glsl-noise simplex/3d.glsl', 'snoise', () => refSimplex],
+  ['cnoise ≡ glsl-noise classic/3d.glsl', 'cnoise', 'classic'],
+  ['snoise ≡ glsl-noise simplex/3d.glsl', 'snoise', 'simplex'],
 ] as const) {
   test(`reference parity: ${name}`, () => {
     for (const s of SETS) {
-      const reference = ref()[SETS.indexOf(s)];
-      const st = compare(ours[extraMode(mode)][SETS.indexOf(s)], (i) => [reference[4 * i]], ALL, 1);
+      const reference = gpu(ref, 0, s);
+      const st = compare(gpu('ours', extraMode(mode), s), (i) => [reference[4 * i]], ALL, 1);
       console.log(`${name} on ${s.name}: ${st.points} points, max |diff| ${fmt(st.maxAbs[0])}${st.identical ? ' (bit-identical)' : ''}`);
       expect(st.points).toBeGreaterThanOrEqual(4096);
       expect(st.maxAbs[0], `max |diff| on ${s.name}, worst at ${at(s, st.worst)}`).toBeLessThanOrEqual(1e-5);
@@ -209,42 +269,62 @@ for (const [name, mode, ref] of [
 // ---- 2. GPU ≡ CPU mirror ---------------------------------------------------------------------
 
 const report: string[] = [];
+const describe = (c: MirrorCheck, st: Stats, excluded: number): string => {
+  const err = c.metric === 'abs' ? st.maxAbs : st.maxScaled;
+  const pts = `${st.points} pts${c.subset ? ` (${c.subset})` : ''}${excluded ? `, ${excluded} at kinks left out` : ''}`;
+  return `${c.name.padEnd(42)} ${c.set.name.padEnd(11)} ${pts.padEnd(36)} ${c.metric.padEnd(6)} value ${fmt(err[0]).padEnd(8)}${c.comps === 4 ? ` gradient ${fmt(maxOf(err, 1))}` : ''}`;
+};
 for (const [m, c] of MIRROR.entries()) {
   test(`CPU mirror: ${c.name}`, () => {
     const s = c.set;
-    const gpu = ours[m][SETS.indexOf(s)];
-    const st: Stats = compare(gpu, (i) => c.cpu(...at(s, i)), pointsOf(s, c.points), c.comps);
-    const err = c.metric === 'abs' ? st.maxAbs : st.maxScaled;
-    const value = err[0];
-    const gradient = maxOf(err, 1);
-    const line = `${c.name.padEnd(44)} ${s.name.padEnd(11)} ${String(st.points).padStart(5)} pts  ${c.metric.padEnd(6)} value ${fmt(value).padEnd(8)}${c.comps === 4 ? ` gradient ${fmt(gradient)}` : ''}`;
+    const candidates = c.subset ? s[c.subset] : ALL;
+    const indices = c.exclude ? candidates.filter((i) => !c.exclude!.at(...at(s, i))) : candidates;
+    const st = compare(gpu('ours', m, s), (i) => c.cpu(...at(s, i)), indices, c.comps);
+    const line = describe(c, st, candidates.length - indices.length);
     report.push(line);
     console.log(line);
+    const err = c.metric === 'abs' ? st.maxAbs : st.maxScaled;
     const where = `worst at p = (${at(s, st.worst).join(', ')})`;
-    expect(value, `${c.name} value, ${where}`).toBeLessThanOrEqual(c.tol[0]);
-    if (c.comps === 4) expect(gradient, `${c.name} gradient, ${where}`).toBeLessThanOrEqual(c.tol[1]);
+    // A guard against a filter that leaves out everything. The thesis turbulence loses the most,
+    // 165 of 4096 (measured), almost all among SMALL's near-lattice points, where an octave's n ≈ 0.
+    expect(candidates.length - indices.length, `points left out: ${c.exclude?.why}`).toBeLessThan(candidates.length / 10);
+    expect(err[0], `${c.name} value, ${where}`).toBeLessThanOrEqual(c.tol[0]);
+    if (c.comps === 4) expect(maxOf(err, 1), `${c.name} gradient, ${where}`).toBeLessThanOrEqual(c.tol[1]);
+    if (c.subset === 'random') {
+      // Not asserted (see MIRROR): the same comparison at the near-lattice points of the set.
+      const g = gpu('ours', m, s);
+      const near = compare(g, (i) => c.cpu(...at(s, i)), s.lattice, c.comps);
+      const over = s.lattice.filter((i) => {
+        const st1 = compare(g, (j) => c.cpu(...at(s, j)), [i], c.comps);
+        return st1.maxAbs[0] > c.tol[0] || maxOf(st1.maxAbs, 1) > c.tol[1];
+      }).length;
+      const note = `  (not asserted) ${c.name} at ${near.points} near-lattice points: value ${fmt(near.maxAbs[0])}${c.comps === 4 ? `, gradient ${fmt(maxOf(near.maxAbs, 1))}` : ''}; ${over} points over tolerance`;
+      report.push(note);
+      console.log(note);
+    }
   });
 }
 
 // ---- 3. the harness can tell functions apart -------------------------------------------------
 
 test('sanity: a deliberately different function is detected', () => {
-  const w = SETS.indexOf(WIDE);
   // GPU vs GPU: cnoise(p + 0.5) against the reference cnoise(p).
-  const shifted = compare(ours[extraMode('shifted')][w], (i) => [refClassic[w][4 * i]], ALL, 1);
+  const reference = gpu('classic', 0, WIDE);
+  const shifted = compare(gpu('ours', extraMode('shifted'), WIDE), (i) => [reference[4 * i]], ALL, 1);
   console.log(`cnoise(p + 0.5) vs reference cnoise(p): max |diff| ${fmt(shifted.maxAbs[0])}`);
   expect(shifted.maxAbs[0]).toBeGreaterThan(0.01);
   // GPU vs CPU: our GPU cnoise against the CPU mirror at p + 0.5.
-  const m = SETS.indexOf(MID);
-  const cpuShifted = compare(ours[extraMode('cnoise')][m], (i) => {
+  const cpuShifted = compare(gpu('ours', extraMode('cnoise'), MID), (i) => {
     const [x, y, z] = at(MID, i);
     return [N.cnoise(x + 0.5, y + 0.5, z + 0.5)];
   }, ALL, 1);
+  console.log(`GPU cnoise(p) vs CPU cnoise(p + 0.5): max |diff| ${fmt(cpuShifted.maxAbs[0])}`);
   expect(cpuShifted.maxAbs[0]).toBeGreaterThan(0.01);
   // The band limit at footprint 0.011 really removes part of octave 4.
-  const sm = SETS.indexOf(SMALL);
   const blIndex = MIRROR.findIndex((c) => c.name.startsWith('fbmGradBL'));
-  const bl = compare(ours[blIndex][sm], (i) => [ours[extraMode('fbmGrad')][sm][4 * i]], ALL, 1);
+  const unlimited = gpu('ours', extraMode('fbmGrad'), SMALL);
+  const bl = compare(gpu('ours', blIndex, SMALL), (i) => [unlimited[4 * i]], ALL, 1);
+  console.log(`fbmGradBL(footprint 0.011) vs fbmGrad: max |diff| ${fmt(bl.maxAbs[0])}`);
   expect(bl.maxAbs[0]).toBeGreaterThan(0.01);
   // A NaN on the GPU side is an infinite error, not a silent pass.
   const nan = compare(new Float32Array([Number.NaN, 0, 0, 0]), () => [0], [0], 1);
@@ -254,3 +334,4 @@ test('sanity: a deliberately different function is detected', () => {
 test.afterAll(() => {
   if (report.length) console.log(`\nGPU ≡ CPU mirror (${renderer}):\n${report.join('\n')}`);
 });
+

@@ -69,6 +69,7 @@ export function expectGolden(png: PNG, name: string, maxDiff = 0.01): void {
   expect(existsSync(file), `golden ${name}.png is missing: run UPDATE_GOLDENS=1 npx playwright test`).toBe(true);
   const golden = PNG.sync.read(readFileSync(file));
   const diff = diffFraction(png, golden);
+  if (diff > maxDiff) mkdirSync(join(here, "..", "..", "test-results"), { recursive: true });
   if (diff > maxDiff) writeFileSync(join(here, '..', '..', 'test-results', `${name}-actual.png`), PNG.sync.write(png));
   expect(diff, `${name}: ${(diff * 100).toFixed(2)} % of pixels differ from the golden (allowed ${maxDiff * 100} %)`).toBeLessThanOrEqual(maxDiff);
 }

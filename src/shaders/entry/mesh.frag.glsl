@@ -94,7 +94,6 @@ uniform float u_frequency;
 uniform float u_amplitude;
 uniform float u_persistence;
 uniform float u_lacunarity;
-uniform int u_octaves;
 uniform float u_marbleFrequency;
 uniform float u_marbleDistortion;
 uniform vec3 u_dirtColor;
@@ -216,7 +215,6 @@ void main() {
   np.amplitude = u_amplitude;
   np.persistence = u_persistence;
   np.lacunarity = u_lacunarity;
-  np.octaves = u_octaves;
   np.marbleAxis = MARBLE_AXIS == 0 ? vec3(1.0, 0.0, 0.0) : (MARBLE_AXIS == 1 ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0));
   np.marbleFrequency = u_marbleFrequency;
   np.marbleDistortion = u_marbleDistortion;

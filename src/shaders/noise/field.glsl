@@ -26,12 +26,16 @@
 
 #include "noise/fractal.glsl"
 
+// NOISE_OCTAVES (1..8) is a compile-time constant so the octave loop unrolls.
+#ifndef NOISE_OCTAVES
+#define NOISE_OCTAVES 4
+#endif
+
 struct NoiseParams {
   float frequency;
   float amplitude;
   float persistence;
   float lacunarity;
-  int octaves;
   vec3 marbleAxis;
   float marbleFrequency;
   float marbleDistortion;
@@ -56,8 +60,7 @@ NoiseField noiseField(vec3 p, NoiseParams np, float footprint) {
   r.turbulence = vec4(0.0);
   float f = np.frequency;
   float a = np.amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; i++) {
-    if (i >= np.octaves) break;
+  for (int i = 0; i < NOISE_OCTAVES; i++) {
     float w = footprint > 0.0 ? octaveWeight(f, footprint) : 1.0;
     if (w > 0.0) {
       vec4 n = cnoiseGrad(f * p);
@@ -78,8 +81,7 @@ NoiseField noiseFieldValue(vec3 p, NoiseParams np, float footprint) {
   r.turbulence = vec4(0.0);
   float f = np.frequency;
   float a = np.amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; i++) {
-    if (i >= np.octaves) break;
+  for (int i = 0; i < NOISE_OCTAVES; i++) {
     float w = footprint > 0.0 ? octaveWeight(f, footprint) : 1.0;
     if (w > 0.0) {
       float n = cnoise(f * p);

@@ -1,0 +1,102 @@
+// What the panel's buttons do: copy a link, save a PNG, export / import settings, reset. Every
+// outcome is a visible message.
+
+import type { Session } from '../session';
+import type { Messages } from './messages';
+import type { PanelActions } from './panel';
+import { MAX_SETTINGS_BYTES, parseSettings, serializeSettings } from '../params/settings-file';
+
+export function download(blob: Blob, name: string): void {
+  const href = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = href;
+  a.download = name;
+  a.hidden = true;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(href), 30_000);
+}
+
+const errorText = (e: unknown): string => (e instanceof Error ? e.message : String(e));
+
+export function createActions(session: Session, messages: Messages, settingsInput: HTMLInputElement): PanelActions & {
+  importSettingsText(text: string, name: string): Promise<boolean>;
+} {
+  const importSettingsText = async (text: string, name: string): Promise<boolean> => {
+    const parsed = parseSettings(text);
+    if (!parsed.ok) {
+      const shown = parsed.errors.slice(0, 6);
+      const more = parsed.errors.length > shown.length ? ` (and ${parsed.errors.length - shown.length} more)` : '';
+      messages.show('error', `Settings file "${name}" was not applied: ${shown.join('; ')}${more}.`, 'settings');
+      return false;
+    }
+    const { params, model, camera, preset } = parsed.settings;
+    session.store.set(params);
+    session.setPreset(preset);
+    if (model && model !== session.modelRef) {
+      try {
+        await session.load(model);
+      } catch {
+        /* the load error is already on screen; the parameters are applied */
+      }
+    }
+    if (camera) session.setCamera(camera);
+    if (parsed.clamped.length) {
+      messages.show('warning', `Settings from "${name}" applied; out-of-range values were clamped: ${parsed.clamped.join(', ')}.`, 'settings');
+    } else messages.show('info', `Settings from "${name}" applied.`, 'settings', { timeout: 6000 });
+    return true;
+  };
+
+  settingsInput.addEventListener('change', async () => {
+    const file = settingsInput.files?.[0];
+    settingsInput.value = '';
+    if (!file) return;
+    if (file.size > MAX_SETTINGS_BYTES) {
+      messages.show('error', `Settings file "${file.name}" was not applied: it is ${Math.round(file.size / 1024)} KB; a settings file is a few KB.`, 'settings');
+      return;
+    }
+    await importSettingsText(await file.text(), file.name);
+  });
+
+  return {
+    async copyLink() {
+      const link = session.link(new URL(location.href));
+      const note = session.modelRef === null && session.app.modelName ? ' The model came from a local file, so the link opens the default model instead.' : '';
+      try {
+        if (!navigator.clipboard) throw new Error('no clipboard');
+        await navigator.clipboard.writeText(link);
+        messages.show('info', `Link copied.${note}`, 'link', { timeout: 5000 });
+      } catch {
+        // No clipboard access (permissions, insecure context): show the link to copy by hand.
+        messages.show('info', `Copy this link: ${link}${note}`, 'link');
+      }
+    },
+    async savePng(scale: number) {
+      try {
+        const blob = await session.app.screenshot(scale);
+        const name = session.fileName('png', scale);
+        download(blob, name);
+        messages.show('info', `Saved ${name}.`, 'png', { timeout: 5000 });
+      } catch (e) {
+        messages.show('error', `Could not save the PNG: ${errorText(e)}`, 'png');
+      }
+    },
+    exportSettings() {
+      const text = serializeSettings({ params: session.store.get(), model: session.modelRef, camera: session.camera(), preset: session.presetId });
+      const name = session.fileName('json');
+      download(new Blob([text], { type: 'application/json' }), name);
+      messages.show('info', `Saved ${name}.`, 'settings', { timeout: 5000 });
+    },
+    importSettings() {
+      settingsInput.click();
+    },
+    resetAll() {
+      session.reset();
+    },
+    resetGroup(ids) {
+      session.reset(ids);
+    },
+    importSettingsText,
+  };
+}
