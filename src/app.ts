@@ -8,6 +8,8 @@ import { GpuModel, decodeImages } from './render/gpu-model';
 import { OrbitCamera } from './scene/camera';
 import { OrbitControls } from './scene/orbit';
 import { homeCamera } from './scene/framing';
+import { waterGridAsset, waterGridSpacing } from './scene/water-grid';
+import { isAnimated } from './params/animation';
 import { ParamStore } from './params/store';
 import { num } from './params/schema';
 import type { Asset } from './gltf/asset';
@@ -15,6 +17,8 @@ import { loadModel, type ModelSource } from './gltf/load';
 import { readPixelsToPng } from './render/screenshot';
 
 export type AppState = 'loading' | 'ready' | 'error';
+
+const WATER_CAMERA = { pitch: 32, distance: 2.6 };
 
 /** Bundled models (models/…) are known valid; everything else gets the validator's report. */
 function isUserModel(source: ModelSource): boolean {
@@ -68,6 +72,10 @@ export class App {
   private loadQueue: Promise<unknown> = Promise.resolve();
   private disposers: (() => void)[] = [];
   private stats = { drawCalls: 0, triangles: 0 };
+  /** The water study's grid, built for the chosen resolution. */
+  private water: { resolution: number; model: GpuModel } | null = null;
+  /** Seconds on the animation clock; advances only while something animates and play is on. */
+  time = 0;
   framesDrawn = 0;
   lastError: string | null = null;
   /** Resolves after the next frame has been drawn (tests, screenshots, load()). */
@@ -81,7 +89,13 @@ export class App {
     this.gl = createContext(canvas, { antialias: options.antialias, alpha: options.alpha ?? false });
     this.renderer = new Renderer(this.gl);
     this.controls = new OrbitControls(canvas, this.camera, { zoom: options.zoom, onChange: () => this.requestRender() });
-    this.disposers.push(store.subscribe(() => this.requestRender()));
+    this.disposers.push(
+      store.subscribe((changed, params) => {
+        // The water study is a flat sheet: frame it from above; leaving it restores the model's framing.
+        if (changed.has('study')) this.camera.setHome(params.study === 'water' ? WATER_CAMERA : this.asset ? homeCamera(this.asset) : {});
+        this.requestRender();
+      }),
+    );
     this.watchVisibility();
     this.watchSize();
     this.watchContext();
@@ -114,7 +128,7 @@ export class App {
         this.asset = asset;
         this.images = images;
         this.lastError = null;
-        this.camera.setHome(homeCamera(asset));
+        this.camera.setHome(this.store.peek().study === 'water' ? WATER_CAMERA : homeCamera(asset));
         await this.nextFrame();
         this.options.onWarnings?.(asset.warnings);
         this.options.onState?.('ready');
@@ -169,10 +183,13 @@ export class App {
     this.scheduled = 0;
     const dt = this.lastTime ? Math.min(0.1, (time - this.lastTime) / 1000) : 0;
     this.lastTime = time;
-    const spin = num(this.store.peek(), 'autorotate');
+    const params = this.store.peek();
+    const spin = num(params, 'autorotate');
+    const animated = isAnimated(params);
     if (spin !== 0 && dt > 0) this.camera.rotate(spin * dt, 0);
+    if (animated) this.time += dt * num(params, 'timeSpeed');
     this.drawNow();
-    if (spin !== 0) this.requestRender();
+    if (spin !== 0 || animated) this.requestRender();
     else this.lastTime = 0;
   }
 
@@ -181,7 +198,7 @@ export class App {
     if (this.lost) return;
     const t0 = performance.now();
     this.resize();
-    this.stats = this.renderer.render(this.gpuModel, this.camera, this.store.peek(), this.canvas.width, this.canvas.height);
+    this.stats = this.renderer.render(this.sceneModel(), this.camera, this.store.peek(), this.canvas.width, this.canvas.height);
     this.framesDrawn++;
     this.options.onFrame?.(performance.now() - t0);
     const waiters = this.frameWaiters;
@@ -189,12 +206,33 @@ export class App {
     for (const w of waiters) w();
   }
 
+  /** Freezes the clock at `seconds` (the ?t= of shared links and tests) and redraws. */
+  setTime(seconds: number): void {
+    this.time = seconds;
+    this.renderer.time = seconds;
+    this.requestRender();
+  }
+
+  /** What is drawn: the loaded model, or the water study's grid. */
+  private sceneModel(): GpuModel | null {
+    const params = this.store.peek();
+    this.renderer.time = this.time;
+    if (params.study !== 'water' || this.lost) return this.gpuModel;
+    const resolution = Number(params.waterResolution);
+    if (this.water?.resolution !== resolution) {
+      this.water?.model.dispose();
+      this.water = { resolution, model: new GpuModel(this.gl, waterGridAsset(resolution), []) };
+    }
+    this.renderer.gridSpacing = waterGridSpacing(resolution);
+    return this.water.model;
+  }
+
   /** PNG of the current view rendered off-screen at `scale` × the canvas size. */
   async screenshot(scale = 1): Promise<Blob> {
     const w = Math.round(this.canvas.width * scale);
     const h = Math.round(this.canvas.height * scale);
     return readPixelsToPng(this.gl, w, h, (width, height) => {
-      this.renderer.render(this.gpuModel, this.camera, this.store.peek(), width, height);
+      this.renderer.render(this.sceneModel(), this.camera, this.store.peek(), width, height);
     });
   }
 
@@ -262,6 +300,7 @@ export class App {
       if (this.scheduled) cancelAnimationFrame(this.scheduled);
       this.scheduled = 0;
       this.gpuModel = null; // its GL handles died with the context
+      this.water = null;
     };
     const onRestored = (): void => {
       this.lost = false;
@@ -282,6 +321,7 @@ export class App {
     for (const d of this.disposers) d();
     this.controls.dispose();
     this.gpuModel?.dispose();
+    this.water?.model.dispose();
     this.renderer.dispose();
   }
 }

@@ -107,7 +107,7 @@ function addLog(text: string, error = false): void {
   if (error) li.className = 'error';
   log.append(li);
   while (log.children.length > 200) log.firstElementChild?.remove();
-  log.scrollTop = log.scrollHeight;
+  log.parentElement!.scrollTop = log.parentElement!.scrollHeight;
 }
 
 const short = (v: unknown): string => {

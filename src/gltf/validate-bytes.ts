@@ -111,6 +111,8 @@ function parseGlb(file: string, bytes: Uint8Array, warnings: string[]): { jsonBy
     );
   }
   const declared = readU32(bytes, 8);
+  // A header that declares more than the limit is refused as too large, whatever arrived.
+  checkFileSize(file, declared, 'declares a size of');
   if (declared > bytes.length) {
     throw bad(`is truncated: its header declares ${declared} bytes but the file has only ${bytes.length}`);
   }

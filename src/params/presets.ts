@@ -60,6 +60,58 @@ export const PRESETS: readonly Preset[] = [
     doc: "The model's own material under four white point lights.",
     params: {},
   },
+  // Chapter 1: nature studies (Figures 4–8).
+  {
+    id: 'clouds-sky',
+    label: 'Clouds on a sky plane',
+    group: 'Figures 4–8 — nature studies',
+    doc: 'fBm mixes sky blue and white (Figure 4), drifting slowly with time. Cover and softness shape the clouds.',
+    model: 'grid',
+    params: { study: 'clouds', frequency: 3, octaves: 6, noiseFlow: [0.04, 0, 0.02] },
+  },
+  {
+    id: 'clouds-sphere',
+    label: 'Clouds as a 3D texture on a sphere',
+    group: 'Figures 4–8 — nature studies',
+    doc: 'The same fBm clouds evaluated in 3D on a sphere: no seams, no stretching, because the noise lives in space, not in UV.',
+    model: 'sphere',
+    params: { study: 'clouds', frequency: 2, octaves: 6, cloudCover: 0.45, noiseFlow: [0.04, 0, 0.02] },
+  },
+  {
+    id: 'sun-surface',
+    label: 'Sun surface',
+    group: 'Figures 4–8 — nature studies',
+    doc: 'Turbulence mixes orange and yellow on an emissive sphere (Figure 5); moving the noise through space makes it boil. Limb darkening dims the edge.',
+    model: 'sphere',
+    params: { study: 'sun', frequency: 3, octaves: 6, noiseFlow: [0, 0.05, 0.12] },
+  },
+  {
+    id: 'marble-vase',
+    label: 'Marble vase',
+    group: 'Figures 4–8 — nature studies',
+    doc: '|sin(k·x + s·fBm)| veins on the vase (Figure 6), lit as a polished dielectric with PBR. The x axis gives vertical veins, as in the thesis.',
+    model: 'vase',
+    params: { study: 'marble', materialOverride: true, metallic: 0, roughness: 0.18, frequency: 2, octaves: 6, marbleFrequency: 18, marbleDistortion: 5, marbleSharpness: 10, marbleAxis: 'x' },
+  },
+  ...[3, 4, 5, 6].map((octaves) => ({
+    id: `water-${octaves}-octaves`,
+    label: `Water, ${octaves} octaves`,
+    group: 'Figures 4–8 — nature studies',
+    doc:
+      octaves === 4
+        ? 'A grid displaced by fBm(x, y + t·flow, t) with 4 octaves, which the thesis found the most natural (Figure 8b).'
+        : `The water grid with ${octaves} octaves (Figure 8${'a?cd'[octaves - 3]}): ${octaves < 4 ? 'smooth, rolling swell' : 'ever finer ripples on the swell'}.`,
+    params: {
+      study: 'water',
+      materialOverride: true,
+      metallic: 0,
+      roughness: 0.08,
+      octaves,
+      frequency: 3,
+      amplitude: 0.5,
+      waterResolution: '256',
+    } as Partial<Params>,
+  })),
   // Figures 11–12: Phong vs PBR.
   {
     id: 'fig12-pbr',

@@ -6,6 +6,7 @@
 // upload (see render/uniforms.ts).
 
 import { PROCEDURAL_PARAMS } from './procedural';
+import { STUDY_PARAMS } from './studies';
 
 export type Vec3Value = [number, number, number];
 
@@ -168,6 +169,7 @@ const TIME: ParamDef[] = [
 export const PARAMS: readonly ParamDef[] = [
   ...MATERIAL,
   ...PROCEDURAL_PARAMS,
+  ...STUDY_PARAMS,
   ...[0, 1, 2, 3].flatMap(lightParams),
   ...RENDERING,
   ...VIEW,

@@ -9,7 +9,8 @@ const LAYERS = ['DIRT_LAYER', 'ROUGHNESS_LAYER', 'ALBEDO_LAYER', 'METALLIC_LAYER
 export function withDerivedDefines(d: Defines): Defines {
   const out = { ...d };
   const debug = Number(out.DEBUG_VIEW ?? 0) > 0;
-  const anyLayer = LAYERS.some((k) => out[k] === true);
+  const study = Number(out.STUDY ?? 0) > 0;
+  const anyLayer = study || LAYERS.some((k) => out[k] === true);
   if (!anyLayer && !debug) {
     // Nothing reads the noise: drop every procedural switch so all such variants share one program.
     for (const k of Object.keys(out)) if (PROCEDURAL_KEYS.has(k)) delete out[k];
@@ -23,5 +24,5 @@ export function withDerivedDefines(d: Defines): Defines {
 /** Defines that only matter inside the procedural block. */
 const PROCEDURAL_KEYS = new Set([
   'NOISE_SPACE', 'NOISE_OCTAVES', 'BAND_LIMIT', 'MARBLE_AXIS', 'DIRT_FRACTAL', 'ROUGHNESS_FRACTAL', 'ALBEDO_FRACTAL', 'METALLIC_FRACTAL',
-  'BUMP_FRACTAL', 'BUMP_THRESHOLD', 'BUMP_INVERT', 'BUMP_METHOD', 'DEBUG_VIEW',
+  'BUMP_FRACTAL', 'BUMP_THRESHOLD', 'BUMP_INVERT', 'BUMP_METHOD', 'DEBUG_VIEW', 'STUDY', 'WATER_NORMALS',
 ]);

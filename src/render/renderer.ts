@@ -32,6 +32,8 @@ export class Renderer {
   extraDefines: DefineHook | null = null;
   /** Seconds on the animation clock (u_time). */
   time = 0;
+  /** Vertex spacing of the water grid (u_gridSpacing). */
+  gridSpacing = 0;
   private lastGood = new Map<GpuPrimitive, Program>();
   private model = mat4.create();
   private normalMatrix = mat3.create();
@@ -139,6 +141,7 @@ export class Renderer {
     gl.uniformMatrix4fv(program.location('u_viewProjection'), false, this.viewProjection);
     gl.uniform3fv(program.location('u_cameraPosition'), this.eye);
     gl.uniform1f(program.location('u_time'), this.time);
+    gl.uniform1f(program.location('u_gridSpacing'), this.gridSpacing);
     uploadParamUniforms(gl, program, params);
     this.uploadMaterial(program, prim);
 

@@ -102,7 +102,14 @@ export class Panel {
     resetAll.domElement.classList.add('patina-reset-all');
     resetAll.domElement.title = 'Every parameter back to its default (the model and the camera stay)';
 
-    this.gui.domElement.addEventListener('focusin', (e) => this.showHelpFor(e.target as Element));
+    // Keyboard focus shows the control's help line. Focus from a click does not change which line
+    // is shown: a line appearing or vanishing between mousedown and mouseup would move the
+    // control away from under the pointer (mouse users have the tooltip, or "Show explanations").
+    let pointerAt = -Infinity;
+    this.gui.domElement.addEventListener('pointerdown', () => (pointerAt = performance.now()), true);
+    this.gui.domElement.addEventListener('focusin', (e) => {
+      if (performance.now() - pointerAt > 800) this.showHelpFor(e.target as Element);
+    });
     this.gui.onOpenClose((changed) => {
       if (changed === this.gui) return;
       const path = changed.domElement.dataset.path;
@@ -241,7 +248,13 @@ export class Panel {
     for (const c of ctrls) {
       c.domElement.title = doc;
       c.domElement.dataset.help = help.id;
-      for (const el of c.domElement.querySelectorAll('input, select, button')) el.setAttribute('aria-describedby', help.id);
+      const name = c.domElement.querySelector('.lil-name')?.textContent ?? '';
+      for (const el of c.domElement.querySelectorAll('input, select, button')) {
+        el.setAttribute('aria-describedby', help.id);
+        // lil-gui labels inputs with aria-labelledby; the same words as aria-label keep the
+        // name when a checker ignores a label scrolled out of the panel's view.
+        if (name && el.tagName !== 'BUTTON') el.setAttribute('aria-label', name);
+      }
     }
     this.helps.set(help.id, help);
   }

@@ -77,16 +77,21 @@ for (const kind of ['invalid', 'valid', 'edge'] as Kind[]) {
       writeFileSync(join(runDir(), `${kind}.json`), JSON.stringify({ kind, total: files.length, results }, null, 2));
     };
 
+    // Nothing leaves the machine: a file pointing at http://example.com/… fails the same way
+    // everywhere (and the suite does not depend on the network).
+    await page.route((url) => url.hostname !== '127.0.0.1', (route) => route.abort('internetdisconnected'));
+
     const problems: string[] = []; // page errors and console errors since the last file
     page.on('pageerror', (e) => problems.push(`uncaught exception: ${e.message}`));
     page.on('console', (m) => {
       if (m.type() !== 'error') return;
       // The browser's own network log for a 404 a file deliberately points at is not the app's doing.
-      if (/^Failed to load resource/.test(m.text())) return;
+      if (/^Failed to load resource|^Access to fetch at .* blocked by CORS policy/.test(m.text())) return;
       problems.push(`console error: ${m.text()}`);
     });
 
     let baseline = await bootWithBase(page);
+    expect(problems, 'errors while booting the page').toEqual([]);
     for (const asset of files) {
       const started = Date.now();
       const before = problems.length;

@@ -20,6 +20,10 @@ precision highp float;
 #include "material/layers.glsl"
 #include "bump/height.glsl"
 #include "bump/perturb.glsl"
+#include "studies/clouds.glsl"
+#include "studies/sun.glsl"
+#include "studies/marble.glsl"
+#include "studies/water.glsl"
 #endif
 
 in vec3 v_worldPosition;
@@ -107,6 +111,14 @@ uniform float u_bumpThreshold;
 uniform float u_bumpStrength;
 uniform vec3 u_reliefColor;
 uniform float u_reliefAmount, u_reliefSharpness, u_reliefRoughness, u_reliefMetallic;
+// Nature studies (schema group "Nature study").
+uniform vec3 u_skyColor, u_cloudColor;
+uniform float u_cloudCover, u_cloudSoftness;
+uniform vec3 u_sunColorA, u_sunColorB;
+uniform float u_sunIntensity, u_limbDarkening;
+uniform vec3 u_marbleColorA, u_marbleColorB;
+uniform float u_marbleSharpness;
+uniform vec3 u_waterColor;
 #endif
 
 out vec4 fragColor;
@@ -279,7 +291,22 @@ void main() {
   float relief = 0.0;
 #endif
 
-#if defined(DEBUG_VIEW) && DEBUG_VIEW > 0
+  // ---- Nature studies (thesis chapter 1) ---------------------------------------------------
+#if STUDY == 1
+  fragColor = vec4(linearToSrgb(cloudsColor(field.fbm.x, u_skyColor, u_cloudColor, u_cloudCover, u_cloudSoftness)), 1.0);
+  return;
+#elif STUDY == 2
+  vec3 sun = sunColor(field.turbulence.x, u_sunColorA, u_sunColorB, u_sunIntensity) * limbDarkening(dot(s.N, s.V), u_limbDarkening);
+  fragColor = vec4(linearToSrgb(toneMap(sun, u_exposure)), 1.0);
+  return;
+#elif STUDY == 3
+  s.albedo = marbleAlbedo(field.marble.x, u_marbleColorA, u_marbleColorB, u_marbleSharpness);
+#elif STUDY == 4
+  s.albedo = u_waterColor;
+  s.metallic = 0.0;
+#endif
+
+#if DEBUG_VIEW > 0
   vec3 debugColor;
 #if DEBUG_VIEW == 1
   debugColor = vec3(field.fbm.x * 0.5 + 0.5);
@@ -308,6 +335,11 @@ void main() {
   vec3 color = u_ambient * s.albedo * s.ao
              + shadePointLights(s, u_lightOn, u_lightPosition, u_lightColor, u_lightIntensity)
              + emissive;
+#ifdef PROCEDURAL
+#if STUDY == 4
+  color += waterSkyReflection(dot(s.N, s.V), u_skyColor);
+#endif
+#endif
 
   color = toneMap(color, u_exposure);
 #if ALPHA_MODE == 2

@@ -5,6 +5,25 @@
 
 precision highp float;
 
+#ifdef STUDY
+#if STUDY == 4
+#define WATER_SURFACE
+#endif
+#endif
+
+#ifdef WATER_SURFACE
+#include "studies/water.glsl"
+uniform float u_time;
+uniform float u_waterHeight;
+uniform float u_waterFlow;
+uniform float u_waterSpeed;
+uniform float u_frequency;
+uniform float u_amplitude;
+uniform float u_persistence;
+uniform float u_lacunarity;
+uniform float u_gridSpacing; // distance between neighbouring grid vertices
+#endif
+
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 #ifdef HAS_UV0
@@ -41,10 +60,27 @@ out vec4 v_color;
 #endif
 
 void main() {
-  vec4 world = u_model * vec4(a_position, 1.0);
+  vec3 position = a_position;
+  vec3 normal = a_normal;
+#ifdef WATER_SURFACE
+  // Water: displace the flat grid (y = 0) by the fBm height, per vertex (thesis Figure 8).
+  WaterParams w = WaterParams(u_time, u_waterHeight, u_waterFlow, u_waterSpeed, u_frequency, u_amplitude, u_persistence, u_lacunarity);
+#if WATER_NORMALS == 1
+  float h = waterHeightValue(position.xz, w);
+  float hx = waterHeightValue(position.xz + vec2(u_gridSpacing, 0.0), w);
+  float hz = waterHeightValue(position.xz + vec2(0.0, u_gridSpacing), w);
+  normal = waterNormalThesis(h, hx, hz, u_gridSpacing);
+#else
+  vec4 hg = waterHeight(position.xz, w);
+  float h = hg.x;
+  normal = waterNormalAnalytic(hg);
+#endif
+  position.y += h;
+#endif
+  vec4 world = u_model * vec4(position, 1.0);
   v_worldPosition = world.xyz;
-  v_modelPosition = a_position;
-  v_normal = normalize(u_normalMatrix * a_normal);
+  v_modelPosition = position;
+  v_normal = normalize(u_normalMatrix * normal);
 #ifdef HAS_UV0
   v_uv0 = a_uv0;
 #endif
