@@ -23,6 +23,8 @@ export interface PatinaApi {
   camera(pose?: Partial<CameraPose> | 'home'): CameraPose;
   screenshot(options?: { scale?: number }): Promise<Blob>;
   info(): AppInfo;
+  /** Reads the animation clock (seconds), or sets it first; `set` also pauses (play = false). */
+  time(seconds?: number): number;
 }
 
 export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>): PatinaApi {
@@ -43,5 +45,12 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
     },
     screenshot: (options) => app.screenshot(options?.scale ?? 1),
     info: () => app.info(),
+    time(seconds) {
+      if (seconds !== undefined) {
+        store.set({ play: false });
+        app.setTime(seconds);
+      }
+      return app.time;
+    },
   };
 }

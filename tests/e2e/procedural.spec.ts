@@ -34,7 +34,7 @@ function iou(a: Uint8Array, b: Uint8Array): number {
 }
 
 /** Mean absolute Laplacian over the model's pixels: the image's high-frequency energy. */
-function highFrequencyEnergy(png: PNG): number {
+export function highFrequencyEnergy(png: PNG): number {
   const { width: w, height: h, data } = png;
   const lum = (x: number, y: number) => {
     const i = (y * w + x) * 4;
@@ -66,6 +66,7 @@ test('golden screenshot of every preset', async ({ page }) => {
   expect(presets.length).toBeGreaterThan(30);
   for (const id of presets) {
     await page.evaluate((p) => window.patina.preset(p), id);
+    await page.evaluate(() => window.patina.time(2)); // animated studies: a fixed moment
     const png = await screenshotPng(page);
     expect(coverage(png), id).toBeGreaterThan(0.02);
     expectGolden(png, `preset-${id}`);
