@@ -17,7 +17,8 @@ import { createActions } from './ui/actions';
 import { startUrlSync } from './ui/url-sync';
 import { installHideKey } from './ui/hide-key';
 import type { FrameMonitor } from './ui/monitor';
-import { EmbedBridge } from './embed/bridge';
+import { EmbedBridge, discoverParentOrigin } from './embed/bridge';
+import { OriginPolicy, eventMessage } from './embed/protocol';
 import { installEmbedOverlay } from './embed/overlay';
 import { makeTransparent } from './embed/transparent';
 import { startBench } from './bench';
@@ -102,6 +103,11 @@ async function boot(): Promise<void> {
     showFatal(stage, text);
     toolbarEl.remove();
     panelRoot.remove();
+    // An embedding page learns of it too (there is no API to answer requests without a view).
+    const parentOrigin = window.parent !== window ? discoverParentOrigin() : null;
+    if (parentOrigin && new OriginPolicy(parentOrigin, page.allowOrigins).accepts(parentOrigin)) {
+      window.parent.postMessage(eventMessage('error', { message: text }), parentOrigin);
+    }
     return;
   }
   if (page.transparent) makeTransparent(app.gl);

@@ -150,7 +150,7 @@ function onReady(data: Record<string, unknown>): void {
 
 const run = (fn: () => Promise<unknown>) => () => {
   fn().catch((e: Error) => {
-    status.textContent = e.message;
+    status.textContent = `Refused: ${e.message}`;
   });
 };
 
