@@ -3,7 +3,8 @@
 import type { Params } from './params/schema';
 import type { Defines } from './render/program-cache';
 
-export type BenchPreset = 'flat' | 'pbr' | 'corrosion';
+/** The contract's three, plus Patina's own `water` (the 512 × 512 animated grid of the water study). */
+export type BenchPreset = 'flat' | 'pbr' | 'corrosion' | 'water';
 
 /** The contract's plain metal: albedo 0.9 linear ≈ sRGB #f3f3f3, metallic 1, roughness 0.35. */
 const CONTRACT_METAL: Partial<Params> = {
@@ -48,6 +49,8 @@ export function benchPresetParams(preset: BenchPreset): Partial<Params> {
         roughnessContrast: 0.5,
         roughnessBias: 0.5,
       };
+    case 'water':
+      return { materialOverride: true, metallic: 0, roughness: 0.08, study: 'water', waterResolution: '512', octaves: 4, frequency: 3 };
     default:
       throw new Error(`unknown bench preset "${String(preset)}" (flat, pbr or corrosion)`);
   }

@@ -47,6 +47,7 @@ export function startBench(url: URL): void {
       const gl = app.gl;
       const t0 = performance.now();
       for (let i = 0; i < n; i++) {
+        app.time += 1 / 60; // CONTRACT.md §3: frame k has t = k/60 (only the water preset moves)
         app.drawNow();
         gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
       }

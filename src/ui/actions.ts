@@ -62,7 +62,7 @@ export function createActions(session: Session, messages: Messages, settingsInpu
   return {
     async copyLink() {
       const link = session.link(new URL(location.href));
-      const note = session.modelRef === null && session.app.modelName ? ' The model came from a local file, which a link cannot carry: the link opens the preset's or the default model.' : '';
+      const note = session.modelRef === null && session.app.modelName ? ' The model came from a local file, which a link cannot carry: the link opens the preset’s or the default model.' : '';
       try {
         if (!navigator.clipboard) throw new Error('no clipboard');
         await navigator.clipboard.writeText(link);

@@ -10,12 +10,14 @@ export interface FixtureFile {
   bytes: Buffer;
 }
 
-function checkerPng(size = 8): Buffer {
+/** 8 × 8 checker cells of 8 × 8 texels each (sharp enough to survive linear filtering). */
+function checkerPng(cells = 8, cell = 8): Buffer {
+  const size = cells * cell;
   const png = new PNG({ width: size, height: size });
   for (let y = 0; y < size; y++)
     for (let x = 0; x < size; x++) {
       const i = (y * size + x) * 4;
-      const on = (x + y) % 2 === 0;
+      const on = (Math.floor(x / cell) + Math.floor(y / cell)) % 2 === 0;
       png.data.set(on ? [230, 120, 40, 255] : [40, 120, 230, 255], i);
     }
   return PNG.sync.write(png);
