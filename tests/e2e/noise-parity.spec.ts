@@ -7,6 +7,7 @@
 // Points: three 64×64 RGBA32F textures (one texel per point); results come back through an
 // RGBA32F framebuffer with readPixels(FLOAT). The app is not involved (about:blank, own canvas).
 
+import { mulberry32 } from '../random';
 import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -19,16 +20,6 @@ const COUNT = SIZE * SIZE;
 
 // ---- sample points (float32, deterministic) -------------------------------------------------
 
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 // Small offsets from a lattice coordinate, both sides, down to float32 resolution near 0.
 const OFFSETS = [0, 0, 0, 1e-7, -1e-7, 1e-6, -1e-6, 1e-4, -1e-4, 1e-2, -1e-2];

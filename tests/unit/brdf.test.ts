@@ -1,5 +1,6 @@
 // Physics checks for src/math/brdf.ts (the CPU mirror of src/shaders/brdf/*.glsl) plus a
 // structural check of the GLSL chunks themselves (function names/signatures, headers, guards).
+import { mulberry32 as rng } from '../random';
 import { readFileSync, existsSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -42,17 +43,6 @@ const deg = (d: number): number => (d * Math.PI) / 180;
 /** Unit view vector at polar angle `thetaDeg` from N, in the xz-plane. */
 const viewAt = (thetaDeg: number): V3 => [Math.sin(deg(thetaDeg)), 0, Math.cos(deg(thetaDeg))];
 
-/** Deterministic PRNG (mulberry32) so random-direction tests are reproducible. */
-function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** Uniform random direction on the upper hemisphere with cosθ ≥ minCos. */
 function randomUpper(r: () => number, minCos: number): V3 {

@@ -7,6 +7,7 @@
 //   over a small GLSL vector library whose arithmetic is either float64 or float32 (Math.fround after
 //   every operation, i.e. what a GPU computes);
 // - central differences for the analytic gradients.
+import { mulberry32 } from '../random';
 import { readFileSync, existsSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { dirname, resolve } from 'node:path';
@@ -47,16 +48,6 @@ const read = (path: string): string => readFileSync(resolve(ROOT, path), 'utf8')
 
 // ---- deterministic random points -----------------------------------------------------------------
 
-function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 type P3 = [number, number, number];
 
