@@ -304,7 +304,10 @@ export class App {
     };
     const onRestored = (): void => {
       this.lost = false;
+      const old = this.renderer; // its programs died with the context; its settings carry over
       this.renderer = new Renderer(this.gl);
+      this.renderer.transparent = old.transparent;
+      this.renderer.extraDefines = old.extraDefines;
       if (this.asset) this.gpuModel = new GpuModel(this.gl, this.asset, this.images);
       this.requestRender();
     };

@@ -20,7 +20,6 @@ import type { FrameMonitor } from './ui/monitor';
 import { EmbedBridge, discoverParentOrigin } from './embed/bridge';
 import { OriginPolicy, eventMessage } from './embed/protocol';
 import { installEmbedOverlay } from './embed/overlay';
-import { makeTransparent } from './embed/transparent';
 import { startBench } from './bench';
 
 declare global {
@@ -110,10 +109,18 @@ async function boot(): Promise<void> {
     }
     return;
   }
-  if (page.transparent) makeTransparent(app.gl);
+  if (page.transparent) {
+    app.renderer.transparent = true;
+    document.documentElement.classList.add('transparent');
+  }
 
   // State from the link, before the first load (so the first frame already shows it).
   store.set(fromUrl.params);
+  if (page.time !== null) {
+    // t=<seconds> freezes the animation clock at that moment (shared links, tests).
+    store.set({ play: false });
+    app.setTime(page.time);
+  }
   const s = new Session(app, store, models, DEFAULT_MODEL);
   session = s;
   s.setPreset(fromUrl.preset);

@@ -16,7 +16,7 @@ import { DEFAULT_CAMERA, MAX_DISTANCE, MAX_FOV, MIN_DISTANCE, MIN_FOV, PITCH_LIM
 
 /** Query keys that are not schema ids. A schema id must never take one of these names. */
 export const RESERVED_KEYS: readonly string[] = [
-  'model', 'cam', 'preset', 'embed', 'controls', 'zoom', 'bg', 'allowOrigin', 'bench', 'w', 'h',
+  'model', 'cam', 'preset', 'embed', 'controls', 'zoom', 'bg', 'allowOrigin', 'bench', 'w', 'h', 't',
 ];
 
 /** The camera as the URL and the settings file carry it (fovY is optional: the default is 45°). */
@@ -254,6 +254,8 @@ export interface PageOptions {
   zoom: boolean;
   /** `bg=transparent`. */
   transparent: boolean;
+  /** `t=<seconds>`: the animation clock frozen at that moment (null: running from 0). */
+  time: number | null;
   /** `allowOrigin=a,b`: origins the postMessage API accepts (empty = the embedding parent's). */
   allowOrigins: string[];
   warnings: string[];
@@ -272,9 +274,18 @@ export function readPageOptions(search: URLSearchParams): PageOptions {
     controls: search.get('controls') !== '0',
     zoom: search.get('zoom') !== '0',
     transparent: search.get('bg') === 'transparent',
+    time: readTime(search.get('t'), warnings),
     allowOrigins,
     warnings,
   };
+}
+
+function readTime(raw: string | null, warnings: string[]): number | null {
+  if (raw === null) return null;
+  const t = Number(raw);
+  if (raw.trim() !== '' && Number.isFinite(t) && t >= 0) return t;
+  warnings.push(`Ignored t="${raw}": it must be a time in seconds, 0 or more.`);
+  return null;
 }
 
 /** "https://Example.com:443/" → "https://example.com"; null unless http(s) with a host. */

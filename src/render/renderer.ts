@@ -32,6 +32,8 @@ export class Renderer {
   extraDefines: DefineHook | null = null;
   /** Seconds on the animation clock (u_time). */
   time = 0;
+  /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
+  transparent = false;
   /** Vertex spacing of the water grid (u_gridSpacing). */
   gridSpacing = 0;
   private lastGood = new Map<GpuPrimitive, Program>();
@@ -80,7 +82,8 @@ export class Renderer {
     const gl = this.gl;
     gl.viewport(0, 0, width, height);
     const bg = hexToSrgb(str(params, 'background'));
-    gl.clearColor(bg[0], bg[1], bg[2], 1);
+    if (this.transparent) gl.clearColor(0, 0, 0, 0);
+    else gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.depthMask(true);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const stats: FrameStats = { drawCalls: 0, triangles: 0 };

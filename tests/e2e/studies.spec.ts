@@ -110,3 +110,15 @@ test('animation draws frames while playing and none once paused', async ({ page 
   await page.waitForTimeout(800);
   expect(await page.evaluate(() => window.patina.info().framesDrawn)).toBe(f2);
 });
+
+test('?t= freezes the clock: the link reproduces the same moment', async ({ page }) => {
+  await boot(page, 'preset=water-4-octaves&t=1.5');
+  expect(await page.evaluate(() => window.patina.get().play)).toBe(false);
+  expect(await page.evaluate(() => window.patina.time())).toBe(1.5);
+  const fromLink = await screenshotPng(page);
+  await page.evaluate(() => window.patina.time(0));
+  const other = await screenshotPng(page);
+  await page.evaluate(() => window.patina.time(1.5));
+  expect(diffFraction(fromLink, await screenshotPng(page))).toBe(0);
+  expect(diffFraction(fromLink, other, 0.05)).toBeGreaterThan(0.02);
+});
