@@ -8,7 +8,7 @@ import { GpuModel, decodeImages } from './render/gpu-model';
 import { OrbitCamera } from './scene/camera';
 import { OrbitControls } from './scene/orbit';
 import { homeCamera } from './scene/framing';
-import { waterGridAsset, waterGridSpacing } from './scene/water-grid';
+import { WATER_HALF_SIZE, waterGridAsset, waterGridSpacing } from './scene/water-grid';
 import { isAnimated } from './params/animation';
 import { ParamStore } from './params/store';
 import { num } from './params/schema';
@@ -217,13 +217,16 @@ export class App {
   private sceneModel(): GpuModel | null {
     const params = this.store.peek();
     this.renderer.time = this.time;
-    if (params.study !== 'water' || this.lost) return this.gpuModel;
+    if (params.study !== 'water' || this.lost) {
+      this.renderer.waterGrid = null;
+      return this.gpuModel;
+    }
     const resolution = Number(params.waterResolution);
     if (this.water?.resolution !== resolution) {
       this.water?.model.dispose();
       this.water = { resolution, model: new GpuModel(this.gl, waterGridAsset(resolution), []) };
     }
-    this.renderer.gridSpacing = waterGridSpacing(resolution);
+    this.renderer.waterGrid = { resolution, spacing: waterGridSpacing(resolution), halfSize: WATER_HALF_SIZE };
     return this.water.model;
   }
 

@@ -4,6 +4,9 @@ import type { Params } from './params/schema';
 import type { Defines } from './render/program-cache';
 
 /** The contract's three, plus Patina's own `water` (the 512 × 512 animated grid of the water study). */
+/** Grid of the water bench preset (?waterRes= overrides it, for scaling runs). */
+const BENCH_WATER_RESOLUTION = new URLSearchParams(location.search).get('waterRes') ?? '512';
+
 export type BenchPreset = 'flat' | 'pbr' | 'corrosion' | 'water';
 
 /** The contract's plain metal: albedo 0.9 linear ≈ sRGB #f3f3f3, metallic 1, roughness 0.35. */
@@ -50,7 +53,8 @@ export function benchPresetParams(preset: BenchPreset): Partial<Params> {
         roughnessBias: 0.5,
       };
     case 'water':
-      return { materialOverride: true, metallic: 0, roughness: 0.08, study: 'water', waterResolution: '512', octaves: 4, frequency: 3 };
+      // play: false — the page's own clock stands still; renderFrames() advances t by 1/60 per frame.
+      return { materialOverride: true, metallic: 0, roughness: 0.08, study: 'water', waterResolution: BENCH_WATER_RESOLUTION, octaves: 4, frequency: 3, play: false };
     default:
       throw new Error(`unknown bench preset "${String(preset)}" (flat, pbr or corrosion)`);
   }

@@ -11,11 +11,14 @@ import type { GpuModel, GpuPrimitive, GpuTexture } from './gpu-model';
 import { hexToSrgb, paramDefines, uploadParamUniforms } from './uniforms';
 import { SHADER_SOURCES } from './shader-sources';
 import { withDerivedDefines } from './procedural-defines';
+import { WaterPass, type WaterGrid } from './water-pass';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
 
 const ALPHA_MODES = { OPAQUE: 0, MASK: 1, BLEND: 2 } as const;
+/** Texture unit of the water height map (units 0–4 are the glTF material's). */
+const WATER_MAP_UNIT = 5;
 
 export interface FrameStats {
   drawCalls: number;
@@ -34,8 +37,10 @@ export class Renderer {
   time = 0;
   /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
   transparent = false;
-  /** Vertex spacing of the water grid (u_gridSpacing). */
-  gridSpacing = 0;
+  /** The water study's grid while it is drawn (its height map is rendered each frame). */
+  waterGrid: WaterGrid | null = null;
+  private waterPass: WaterPass;
+  private waterMap: WebGLTexture | null = null;
   private lastGood = new Map<GpuPrimitive, Program>();
   private model = mat4.create();
   private normalMatrix = mat3.create();
@@ -46,6 +51,7 @@ export class Renderer {
 
   constructor(private gl: WebGL2RenderingContext) {
     this.programs = new ProgramCache(gl, SHADER_SOURCES);
+    this.waterPass = new WaterPass(gl, this.programs);
   }
 
   /** Defines for one primitive under the current parameters. */
@@ -88,6 +94,12 @@ export class Renderer {
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const stats: FrameStats = { drawCalls: 0, triangles: 0 };
     if (!model) return stats;
+    this.waterMap = null;
+    if (this.waterGrid && params.study === 'water') {
+      const map = this.waterPass.update(this.waterGrid, params, this.time);
+      if (map instanceof ShaderError) this.shaderError = map.message;
+      else this.waterMap = map;
+    }
 
     camera.view(this.view);
     camera.projection(width / Math.max(1, height), this.projection);
@@ -144,7 +156,13 @@ export class Renderer {
     gl.uniformMatrix4fv(program.location('u_viewProjection'), false, this.viewProjection);
     gl.uniform3fv(program.location('u_cameraPosition'), this.eye);
     gl.uniform1f(program.location('u_time'), this.time);
-    gl.uniform1f(program.location('u_gridSpacing'), this.gridSpacing);
+    if (this.waterGrid && this.waterMap) {
+      gl.activeTexture(gl.TEXTURE0 + WATER_MAP_UNIT);
+      gl.bindTexture(gl.TEXTURE_2D, this.waterMap);
+      gl.uniform1i(program.location('u_waterHeightMap'), WATER_MAP_UNIT);
+      gl.uniform1f(program.location('u_gridSpacing'), this.waterGrid.spacing);
+      gl.uniform1f(program.location('u_gridHalfSize'), this.waterGrid.halfSize);
+    }
     uploadParamUniforms(gl, program, params);
     this.uploadMaterial(program, prim);
 
@@ -188,6 +206,7 @@ export class Renderer {
   }
 
   dispose(): void {
+    this.waterPass.dispose();
     this.programs.dispose();
     this.lastGood.clear();
   }

@@ -12,16 +12,10 @@ precision highp float;
 #endif
 
 #ifdef WATER_SURFACE
-#include "studies/water.glsl"
-uniform float u_time;
-uniform float u_waterHeight;
-uniform float u_waterFlow;
-uniform float u_waterSpeed;
-uniform float u_frequency;
-uniform float u_amplitude;
-uniform float u_persistence;
-uniform float u_lacunarity;
-uniform float u_gridSpacing; // distance between neighbouring grid vertices
+// (height, normal) per grid vertex, from the water height pass (entry/water-height.frag.glsl).
+uniform highp sampler2D u_waterHeightMap;
+uniform float u_gridSpacing;  // distance between neighbouring grid vertices
+uniform float u_gridHalfSize; // the grid spans [-half, half] in x and z
 #endif
 
 layout(location = 0) in vec3 a_position;
@@ -63,19 +57,11 @@ void main() {
   vec3 position = a_position;
   vec3 normal = a_normal;
 #ifdef WATER_SURFACE
-  // Water: displace the flat grid (y = 0) by the fBm height, per vertex (thesis Figure 8).
-  WaterParams w = WaterParams(u_time, u_waterHeight, u_waterFlow, u_waterSpeed, u_frequency, u_amplitude, u_persistence, u_lacunarity);
-#if WATER_NORMALS == 1
-  float h = waterHeightValue(position.xz, w);
-  float hx = waterHeightValue(position.xz + vec2(u_gridSpacing, 0.0), w);
-  float hz = waterHeightValue(position.xz + vec2(0.0, u_gridSpacing), w);
-  normal = waterNormalThesis(h, hx, hz, u_gridSpacing);
-#else
-  vec4 hg = waterHeight(position.xz, w);
-  float h = hg.x;
-  normal = waterNormalAnalytic(hg);
-#endif
-  position.y += h;
+  // Water: displace the flat grid (y = 0) by the fBm height of this vertex (thesis Figure 8).
+  ivec2 cell = ivec2(round((position.xz + u_gridHalfSize) / u_gridSpacing));
+  vec4 hn = texelFetch(u_waterHeightMap, cell, 0);
+  position.y += hn.x;
+  normal = hn.yzw;
 #endif
   vec4 world = u_model * vec4(position, 1.0);
   v_worldPosition = world.xyz;
