@@ -1,5 +1,5 @@
 import { defineConfig } from '@playwright/test';
-import { chromiumArgs, chromiumPath } from './tests/e2e/chromium';
+import { browserTestSettings } from './tests/e2e/chromium';
 
 // Conformance suite over ../shared/corpus (third-party glTF files; not part of the repo):
 // `npm run test:corpus`. The production build is served with the corpus mounted at /corpus/.
@@ -17,17 +17,5 @@ export default defineConfig({
   fullyParallel: true,
   workers: 2,
   retries: 0,
-  reporter: [['list']],
-  use: {
-    baseURL: `http://127.0.0.1:${port}/`,
-    viewport: { width: 320, height: 240 },
-    deviceScaleFactor: 1,
-    launchOptions: { executablePath: chromiumPath, args: chromiumArgs },
-  },
-  webServer: {
-    command: `node scripts/serve.mjs dist --port ${port} --mount /corpus/=../shared/corpus`,
-    url: `http://127.0.0.1:${port}/`,
-    reuseExistingServer: !process.env.CI,
-    timeout: 60_000,
-  },
+  ...browserTestSettings(port, `node scripts/serve.mjs dist --port ${port} --mount /corpus/=../shared/corpus`),
 });

@@ -7,7 +7,7 @@ import type { OrbitCamera } from '../scene/camera';
 import { str, type Params } from '../params/schema';
 import { ShaderError } from '../gl/program';
 import { ProgramCache, Program, type Defines } from './program-cache';
-import type { GpuModel, GpuPrimitive, GpuTexture } from './gpu-model';
+import type { GpuMaterial, GpuModel, GpuPrimitive, GpuTexture } from './gpu-model';
 import { hexToSrgb, paramDefines, uploadParamUniforms } from './uniforms';
 import { SHADER_SOURCES } from './shader-sources';
 import { withDerivedDefines } from './procedural-defines';
@@ -19,6 +19,17 @@ export const MESH_FS = 'entry/mesh.frag.glsl';
 const ALPHA_MODES = { OPAQUE: 0, MASK: 1, BLEND: 2 } as const;
 /** Texture unit of the water height map (units 0–4 are the glTF material's). */
 const WATER_MAP_UNIT = 5;
+
+/** The glTF material's texture slots: their #define stem, uniform stem and texture unit (index). */
+function materialTextures(m: GpuMaterial): { define: string; uniform: string; texture: GpuTexture | null }[] {
+  return [
+    { define: 'BASECOLOR', uniform: 'baseColor', texture: m.baseColor },
+    { define: 'METALLIC_ROUGHNESS', uniform: 'metallicRoughness', texture: m.metallicRoughness },
+    { define: 'NORMAL', uniform: 'normal', texture: m.normal },
+    { define: 'OCCLUSION', uniform: 'occlusion', texture: m.occlusion },
+    { define: 'EMISSIVE', uniform: 'emissive', texture: m.emissive },
+  ];
+}
 
 export interface FrameStats {
   drawCalls: number;
@@ -62,14 +73,7 @@ export class Renderer {
     if (prim.hasUv1) d.HAS_UV1 = true;
     if (prim.hasTangents) d.HAS_TANGENTS = true;
     if (prim.hasColors) d.HAS_COLOR_0 = true;
-    const maps: [string, GpuTexture | null][] = [
-      ['BASECOLOR', m.baseColor],
-      ['METALLIC_ROUGHNESS', m.metallicRoughness],
-      ['NORMAL', m.normal],
-      ['OCCLUSION', m.occlusion],
-      ['EMISSIVE', m.emissive],
-    ];
-    for (const [name, tex] of maps) {
+    for (const { define: name, texture: tex } of materialTextures(m)) {
       if (!tex) continue;
       d[`HAS_${name}_MAP`] = true;
       d[`${name}_UV`] = tex.texCoord === 1 && prim.hasUv1 ? 1 : 0;
@@ -189,14 +193,7 @@ export class Renderer {
     const s = d.emissiveStrength;
     gl.uniform3f(program.location('u_emissive'), d.emissiveFactor[0] * s, d.emissiveFactor[1] * s, d.emissiveFactor[2] * s);
     gl.uniform1f(program.location('u_alphaCutoff'), d.alphaCutoff);
-    const slots: [string, GpuTexture | null][] = [
-      ['baseColor', m.baseColor],
-      ['metallicRoughness', m.metallicRoughness],
-      ['normal', m.normal],
-      ['occlusion', m.occlusion],
-      ['emissive', m.emissive],
-    ];
-    slots.forEach(([name, tex], unit) => {
+    materialTextures(m).forEach(({ uniform: name, texture: tex }, unit) => {
       if (!tex) return;
       gl.activeTexture(gl.TEXTURE0 + unit);
       gl.bindTexture(gl.TEXTURE_2D, tex.texture);

@@ -13,3 +13,22 @@ export const chromiumArgs = [
   '--no-first-run',
   '--disable-gpu-sandbox',
 ];
+
+/** The settings every Playwright config shares: small viewport, Debian's Chromium, our server. */
+export function browserTestSettings(port: number, serveCommand: string) {
+  return {
+    reporter: [['list']] as [string][],
+    use: {
+      baseURL: `http://127.0.0.1:${port}/`,
+      viewport: { width: 320, height: 240 },
+      deviceScaleFactor: 1,
+      launchOptions: { executablePath: chromiumPath, args: chromiumArgs },
+    },
+    webServer: {
+      command: serveCommand,
+      url: `http://127.0.0.1:${port}/`,
+      reuseExistingServer: !process.env.CI,
+      timeout: 60_000,
+    },
+  };
+}

@@ -9,27 +9,14 @@
 // (program, mode, point set), and returns the readPixels(FLOAT) results base64-encoded (exact).
 // compare() measures a GPU result against expected values; non-finite values count as infinite error.
 
-import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { dirname, join, relative, sep } from 'node:path';
+import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Page } from '@playwright/test';
 import { resolveIncludes } from '../../src/render/include';
 
 export const repoRoot = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 
-/** Every .glsl file under src/shaders/, keyed by its path relative to src/shaders/ ("noise/perlin.glsl"). */
-export function loadShaderSources(root = join(repoRoot, 'src', 'shaders')): Record<string, string> {
-  const out: Record<string, string> = {};
-  const walk = (dir: string): void => {
-    for (const name of readdirSync(dir)) {
-      const path = join(dir, name);
-      if (statSync(path).isDirectory()) walk(path);
-      else if (name.endsWith('.glsl')) out[relative(root, path).split(sep).join('/')] = readFileSync(path, 'utf8');
-    }
-  };
-  walk(root);
-  return out;
-}
+export { loadShaderSources } from '../shader-sources';
 
 export interface FragmentSpec {
   /** #include lines of the entry, e.g. ["noise/perlin.glsl"] */

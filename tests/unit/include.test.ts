@@ -1,6 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { join, relative } from 'node:path';
+import { loadShaderSources } from '../shader-sources';
 import { resolveIncludes, withDefines, variantKey, IncludeError } from '../../src/render/include';
 import { mapCompileLog } from '../../src/gl/program';
 
@@ -68,16 +67,7 @@ describe('include resolver', () => {
 });
 
 describe('the real shader tree', () => {
-  const root = join(__dirname, '../../src/shaders');
-  const all: Record<string, string> = {};
-  const walk = (dir: string) => {
-    for (const name of readdirSync(dir)) {
-      const p = join(dir, name);
-      if (statSync(p).isDirectory()) walk(p);
-      else if (name.endsWith('.glsl')) all[relative(root, p)] = readFileSync(p, 'utf8');
-    }
-  };
-  walk(root);
+  const all = loadShaderSources();
 
   it('every entry point resolves (no missing includes, no cycles)', () => {
     const entries = Object.keys(all).filter((f) => f.startsWith('entry/'));

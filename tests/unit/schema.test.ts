@@ -1,21 +1,11 @@
 import { describe, expect, it } from 'vitest';
-import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { join, relative } from 'node:path';
+import { loadShaderSources } from '../shader-sources';
 import { PARAMS, defaults } from '../../src/params/schema';
 import { PRESETS, presetParams } from '../../src/params/presets';
 import { checkPartial } from '../../src/params/validate';
 import { resolveIncludes } from '../../src/render/include';
 
-const root = join(__dirname, '../../src/shaders');
-const sources: Record<string, string> = {};
-const walk = (dir: string) => {
-  for (const name of readdirSync(dir)) {
-    const p = join(dir, name);
-    if (statSync(p).isDirectory()) walk(p);
-    else if (name.endsWith('.glsl')) sources[relative(root, p)] = readFileSync(p, 'utf8');
-  }
-};
-walk(root);
+const sources = loadShaderSources();
 const entries = Object.keys(sources).filter((f) => f.startsWith('entry/'));
 const assembled = entries.map((e) => resolveIncludes(e, sources).code).join('\n');
 
@@ -30,7 +20,7 @@ const ENGINE_UNIFORMS = new Set([
 function declaredUniforms(code: string): Set<string> {
   const out = new Set<string>();
   const stripped = code.replace(/\/\/.*$/gm, '');
-  for (const m of stripped.matchAll(/^\s*uniform\s+\w+\s+([^;]+);/gm)) {
+  for (const m of stripped.matchAll(/^\s*uniform\s+(?:(?:highp|mediump|lowp)\s+)?\w+\s+([^;]+);/gm)) {
     for (const name of m[1].split(',')) out.add(name.trim().replace(/\[.*\]$/, ''));
   }
   return out;
