@@ -70,7 +70,13 @@ export interface PrimitiveDesc {
   uv0: Float32Array | null; // xy
   uv1: Float32Array | null;
   colors: Float32Array | null; // rgba, linear (COLOR_0, vec3 padded with a = 1)
-  indices: Uint32Array; // triangle list (strips and fans are unrolled)
+  indices: Uint32Array; // triangle list (strips and fans are unrolled) unless `strip` is set
+  /**
+   * Only for meshes Patina builds itself (the water grid): `indices` is one triangle strip per
+   * row, rows separated by 0xFFFFFFFF (WebGL2's fixed primitive-restart index). A strip shades
+   * each vertex about twice instead of up to six times on a small vertex cache.
+   */
+  strip?: { triangles: number };
   material: number; // index into Asset.materials, -1 for the glTF default material
 }
 

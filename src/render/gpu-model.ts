@@ -29,6 +29,8 @@ export interface GpuPrimitive {
   hasUv1: boolean;
   hasTangents: boolean;
   hasColors: boolean;
+  mode: number; // gl.TRIANGLES, or gl.TRIANGLE_STRIP with primitive restart
+  triangles: number;
   /** Centroid, for back-to-front sorting of blended primitives. */
   centroid: [number, number, number];
 }
@@ -118,6 +120,8 @@ export class GpuModel {
         hasUv1: !!p.uv1,
         hasTangents: !!p.tangents,
         hasColors: !!p.colors,
+        mode: p.strip ? gl.TRIANGLE_STRIP : gl.TRIANGLES,
+        triangles: p.strip ? p.strip.triangles : p.indices.length / 3,
         centroid: centroid(p),
       });
     }

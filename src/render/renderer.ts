@@ -176,9 +176,9 @@ export class Renderer {
       gl.cullFace(gl.BACK);
     }
     gl.bindVertexArray(prim.geometry.vao);
-    gl.drawElements(gl.TRIANGLES, prim.geometry.count, gl.UNSIGNED_INT, 0);
+    gl.drawElements(prim.mode, prim.geometry.count, gl.UNSIGNED_INT, 0);
     stats.drawCalls++;
-    stats.triangles += prim.geometry.count / 3;
+    stats.triangles += prim.triangles;
   }
 
   private uploadMaterial(program: Program, prim: GpuPrimitive): void {

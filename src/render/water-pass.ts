@@ -41,12 +41,14 @@ export class WaterPass {
     const d = paramDefines(params);
     const program = this.programs.get(WATER_VS, WATER_FS, { NOISE_OCTAVES: d.NOISE_OCTAVES, WATER_NORMALS: d.WATER_NORMALS });
     if (program instanceof ShaderError) return program;
+    // Read the caller's framebuffer first (a screenshot's off-screen one): ensureTarget binds ours.
+    const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
     this.ensureTarget(grid.resolution + 1);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, previous);
     const key = [time, grid.resolution, ...WATER_INPUTS.map((id) => String(params[id]))].join('|');
     if (key === this.key) return this.texture!;
     this.key = key;
 
-    const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
     const viewport = gl.getParameter(gl.VIEWPORT) as Int32Array;
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
     gl.viewport(0, 0, this.size, this.size);

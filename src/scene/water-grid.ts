@@ -21,21 +21,22 @@ export function waterGridAsset(n: number): Asset {
       uv0[v * 2 + 1] = j / n;
     }
   }
-  const indices = new Uint32Array(n * n * 6);
-  for (let j = 0, k = 0; j < n; j++) {
-    for (let i = 0; i < n; i++) {
-      const a = j * (n + 1) + i;
-      const b = a + 1;
-      const c = a + n + 1;
-      const d = c + 1;
-      // Counter-clockwise seen from +Y (the glTF front face).
-      indices.set([a, c, b, b, c, d], k);
-      k += 6;
+  // One triangle strip per row of quads, rows joined by the primitive-restart index. Each strip
+  // zigzags (row j, row j+1): (a, c, b) is counter-clockwise seen from +Y for the first triangle, and the
+  // strip's alternating winding rule keeps the rest consistent.
+  const RESTART = 0xffffffff;
+  const indices = new Uint32Array(n * (2 * (n + 1) + 1));
+  let k = 0;
+  for (let j = 0; j < n; j++) {
+    for (let i = 0; i <= n; i++) {
+      indices[k++] = j * (n + 1) + i;
+      indices[k++] = (j + 1) * (n + 1) + i;
     }
+    indices[k++] = RESTART;
   }
   return {
     name: `water grid ${n}×${n}`,
-    primitives: [{ name: 'water', positions, normals, tangents: null, uv0, uv1: null, colors: null, indices, material: -1 }],
+    primitives: [{ name: 'water', positions, normals, tangents: null, uv0, uv1: null, colors: null, indices, material: -1, strip: { triangles: n * n * 2 } }],
     materials: [],
     images: [],
     bounds: { center: [0, 0, 0], radius: 1 },

@@ -11,6 +11,13 @@ async function set(page: Page, partial: Record<string, unknown>): Promise<void> 
   expect(await page.evaluate((p) => window.patina.set(p as never).errors, partial)).toEqual([]);
 }
 
+/** Mean absolute per-channel difference of two same-size images (0–255). */
+function meanAbsDiff(a: PNG, b: PNG): number {
+  let sum = 0;
+  for (let i = 0; i < a.data.length; i += 4) for (let c = 0; c < 3; c++) sum += Math.abs(a.data[i + c] - b.data[i + c]);
+  return sum / ((a.data.length / 4) * 3);
+}
+
 /** Mean absolute Laplacian of the luminance over pixels that are not background. */
 function detail(png: PNG): number {
   const { width: w, height: h, data } = png;
@@ -85,16 +92,17 @@ test('water: more octaves add high-frequency detail (3 → 6)', async ({ page })
 test("water: the thesis' neighbour normals and the analytic normals light the waves alike", async ({ page }) => {
   await boot(page);
   await preset(page, 'water-4-octaves');
-  await set(page, { waterNormals: 'analytic' });
+  // Compare the normals themselves (the pipeline view), not the sparkling highlights they make.
+  await set(page, { waterNormals: 'analytic', debugView: 'normal' });
   const analytic = await screenshotPng(page);
   await set(page, { waterNormals: 'thesis' });
   const thesis = await screenshotPng(page);
   await page.evaluate(() => window.patina.time(4));
   const otherMoment = await screenshotPng(page);
-  const alike = diffFraction(analytic, thesis);
-  // Close: far fewer pixels differ between the two methods than between two moments.
-  expect(alike, `methods differ on ${(alike * 100).toFixed(1)} %`).toBeLessThan(0.1);
-  expect(alike).toBeLessThan(diffFraction(thesis, otherMoment) / 3);
+  const methods = meanAbsDiff(analytic, thesis);
+  const moments = meanAbsDiff(thesis, otherMoment);
+  expect(methods, `mean |Δ| between methods ${methods.toFixed(2)}, between moments ${moments.toFixed(2)}`).toBeLessThan(moments / 3);
+  expect(methods).toBeLessThan(4); // of 255, per channel, averaged over the frame
 });
 
 test('animation draws frames while playing and none once paused', async ({ page }) => {
