@@ -108,9 +108,12 @@ test('the relief colour lands where the bump is (same height field)', async ({ p
   expect(iou(bumpedRegion, other)).toBeLessThan(overlap - 0.2);
 });
 
-test('band-limiting reduces high-frequency energy on a dense noise far below the pixel size', async ({ page }) => {
-  await boot(page, 'model=sphere');
-  const dense = { ...PLAIN_METAL, dirtOn: true, dirtFractal: 'turbulence', dirtContrast: 2, dirtColor: '#202020', octaves: 8, noiseScale: 12 };
+test('band-limiting reduces high-frequency energy on a distant dense mesh', async ({ page }) => {
+  // The vase (17 024 triangles) far from the camera, under eight octaves of fine turbulence dirt:
+  // unlimited, the finest octaves are far below a pixel and turn into speckle.
+  await boot(page, 'model=vase');
+  await page.evaluate(() => window.patina.camera({ distance: 9 }));
+  const dense = { ...PLAIN_METAL, dirtOn: true, dirtFractal: 'turbulence', dirtContrast: 2, dirtColor: '#202020', octaves: 8, frequency: 12 };
   await set(page, { ...dense, bandLimit: false });
   const off = highFrequencyEnergy(await screenshotPng(page));
   await set(page, { bandLimit: true });
