@@ -59,14 +59,16 @@ const GENERIC = [
 
 const basename = (p: string) => p.slice(p.lastIndexOf('/') + 1);
 
-const assets = corpusAvailable() ? readManifest() : [];
+// `npm run test:corpus` is for machines that have the corpus (.ci/run calls it only then):
+// without it the suite fails with one clear line instead of passing vacuously.
+if (!corpusAvailable()) throw new Error(`the glTF corpus is not at ${corpusDir}: run this suite only where ../shared/corpus exists`);
+const assets = readManifest();
 
 test.describe.configure({ mode: 'parallel' });
 
 // Largest group first so the two workers finish at about the same time.
 for (const kind of ['invalid', 'valid', 'edge'] as Kind[]) {
   test(`${kind} corpus files`, async ({ page }) => {
-    test.skip(!corpusAvailable(), '../shared/corpus is not present');
     const files = assets.filter((a) => a.kind === kind);
     expect(files.length, `MANIFEST.tsv lists ${kind} assets`).toBeGreaterThan(0);
     test.setTimeout(60_000 + files.length * 20_000);
@@ -124,7 +126,6 @@ for (const kind of ['invalid', 'valid', 'edge'] as Kind[]) {
 }
 
 test('dropped files: the validator checks the same files the loader used', async ({ page }) => {
-  test.skip(!corpusAvailable(), '../shared/corpus is not present');
   // BoxTextured (.gltf + .bin + .png) dropped as a folder. The validator's only finding on it is
   // IMAGE_FEATURES_UNSUPPORTED; a resource it could not get would add an IO_ERROR.
   const dir = 'sample-models/2.0/BoxTextured/glTF';
