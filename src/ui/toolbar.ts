@@ -1,6 +1,7 @@
 // The toolbar: model picker, "Open file…" and the preset picker (grouped by thesis figure).
 // It reflects the session (a preset or the API may change the model) and drives it.
 
+import { appendGroupedOptions } from './grouped-select';
 import { PRESETS, PRESET_BY_ID } from '../params/presets';
 import type { Session } from '../session';
 import type { Messages } from './messages';
@@ -35,19 +36,11 @@ export class Toolbar {
     });
 
     presetSelect.add(new Option('Custom', OTHER));
-    const groups = new Map<string, HTMLOptGroupElement>();
-    for (const p of PRESETS) {
-      let g = groups.get(p.group);
-      if (!g) {
-        g = document.createElement('optgroup');
-        g.label = p.group;
-        groups.set(p.group, g);
-        presetSelect.append(g);
-      }
+    appendGroupedOptions(presetSelect, PRESETS, (p) => {
       const o = new Option(p.label, p.id);
       o.title = p.doc;
-      g.append(o);
-    }
+      return o;
+    });
     presetSelect.addEventListener('change', () => {
       const id = presetSelect.value;
       if (id === OTHER) {
