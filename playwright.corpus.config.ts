@@ -5,7 +5,7 @@ import { browserTestSettings } from './tests/e2e/chromium';
 // `npm run test:corpus`. The production build is served with the corpus mounted at /corpus/.
 // One page per kind of file (valid / edge / invalid), each loading its files one after another,
 // because booting a page per file is too slow on SwiftShader. See README "Conformance".
-const port = 4181;
+const port = Number(process.env.PATINA_CORPUS_PORT ?? 4181);
 export default defineConfig({
   testDir: 'tests/corpus',
   testMatch: '**/*.spec.ts',

@@ -37,6 +37,8 @@ export interface AppInfo {
   framesDrawn: number;
   programs: number;
   contextLost: boolean;
+  /** Work still under way: a frame scheduled, a model loading, or the validator checking one. Tests wait for false. */
+  pending: boolean;
 }
 
 export interface AppOptions {
@@ -70,6 +72,8 @@ export class App {
   private lost = false;
   private lastTime = 0;
   private loadQueue: Promise<unknown> = Promise.resolve();
+  /** Loads and validator runs still under way (info().pending). */
+  private busy = 0;
   private disposers: (() => void)[] = [];
   private stats = { drawCalls: 0, triangles: 0 };
   /** The water study's grid, built for the chosen resolution. */
@@ -141,8 +145,10 @@ export class App {
         throw e;
       }
     };
+    this.busy++;
     const p = this.loadQueue.then(run, run);
     this.loadQueue = p.catch(() => undefined);
+    void this.loadQueue.then(() => this.busy--);
     return p;
   }
 
@@ -151,6 +157,7 @@ export class App {
    * background: the model is already on screen).
    */
   private async reportValidator(source: ModelSource, asset: Asset): Promise<void> {
+    this.busy++;
     try {
       const { validatorWarnings } = await import('./gltf/validator-report');
       const found = await validatorWarnings(source);
@@ -161,6 +168,8 @@ export class App {
       if (this.asset !== asset) return;
       asset.warnings.push(`the glTF validator could not check this file (${e instanceof Error ? e.message : String(e)})`);
       this.options.onWarnings?.(asset.warnings);
+    } finally {
+      this.busy--;
     }
   }
 
@@ -252,6 +261,7 @@ export class App {
       framesDrawn: this.framesDrawn,
       programs: this.renderer.programs.size,
       contextLost: this.lost,
+      pending: this.scheduled !== 0 || this.busy > 0,
     };
   }
 
