@@ -3,12 +3,13 @@
 // and the embed API drive it through the store and the methods below.
 
 import { createContext, rendererName } from './gl/context';
-import { Renderer } from './render/renderer';
+import { Renderer, type Frame } from './render/renderer';
+import { WATER_CAMERA_HOME, WaterScene } from './render/water-scene';
+import type { Defines } from './render/program-cache';
 import { GpuModel, decodeImages } from './render/gpu-model';
 import { OrbitCamera } from './scene/camera';
 import { OrbitControls } from './scene/orbit';
 import { homeCamera } from './scene/framing';
-import { WATER_HALF_SIZE, waterGridAsset, waterGridSpacing } from './scene/water-grid';
 import { isAnimated } from './params/animation';
 import { ParamStore } from './params/store';
 import { num } from './params/schema';
@@ -17,8 +18,6 @@ import { loadModel, type ModelSource } from './gltf/load';
 import { readPixelsToPng } from './render/screenshot';
 
 export type AppState = 'loading' | 'ready' | 'error';
-
-const WATER_CAMERA = { pitch: 32, distance: 2.6 };
 
 /** Bundled models (models/…) are known valid; everything else gets the validator's report. */
 function isUserModel(source: ModelSource): boolean {
@@ -50,8 +49,12 @@ export interface AppOptions {
   onState?: (state: AppState, detail?: string) => void;
   onProgress?: (fraction: number, label: string) => void;
   onWarnings?: (warnings: string[]) => void;
-  /** Transparent canvas (embed `bg=transparent`): the GL context gets an alpha channel. */
+  /** Transparent canvas (embed `bg=transparent`): the GL context gets an alpha channel and frames clear to transparent. */
   alpha?: boolean;
+  /** Defines added to every mesh variant (the benchmark's presets). */
+  extraDefines?: Defines;
+  /** A shader variant failed to compile (message names file:line), or null once every variant compiles again. */
+  onShaderError?: (message: string | null) => void;
   /** Called after every drawn frame with its CPU time in ms (fps monitor, camera → URL). */
   onFrame?: (cpuMs: number) => void;
   /** Whether to run the Khronos validator on this source after it is shown (not for bundled models). */
@@ -61,7 +64,7 @@ export interface AppOptions {
 export class App {
   readonly camera = new OrbitCamera();
   readonly gl: WebGL2RenderingContext;
-  renderer: Renderer;
+  private renderer: Renderer;
   private controls: OrbitControls;
   private gpuModel: GpuModel | null = null;
   private images: (ImageBitmap | null)[] = [];
@@ -76,8 +79,9 @@ export class App {
   private busy = 0;
   private disposers: (() => void)[] = [];
   private stats = { drawCalls: 0, triangles: 0 };
-  /** The water study's grid, built for the chosen resolution. */
-  private water: { resolution: number; model: GpuModel } | null = null;
+  private shaderError: string | null = null;
+  /** The water study's scene (grid, height pass), created when the study is first shown. */
+  private water: WaterScene | null = null;
   /** Seconds on the animation clock; advances only while something animates and play is on. */
   time = 0;
   framesDrawn = 0;
@@ -91,12 +95,12 @@ export class App {
     private options: AppOptions,
   ) {
     this.gl = createContext(canvas, { antialias: options.antialias, alpha: options.alpha ?? false });
-    this.renderer = new Renderer(this.gl);
+    this.renderer = new Renderer(this.gl, { extraDefines: options.extraDefines });
     this.controls = new OrbitControls(canvas, this.camera, { zoom: options.zoom, onChange: () => this.requestRender() });
     this.disposers.push(
-      store.subscribe((changed, params) => {
+      store.subscribe((changed) => {
         // The water study is a flat sheet: frame it from above; leaving it restores the model's framing.
-        if (changed.has('study')) this.camera.setHome(params.study === 'water' ? WATER_CAMERA : this.asset ? homeCamera(this.asset) : {});
+        if (changed.has('study')) this.camera.setHome(this.cameraHome());
         this.requestRender();
       }),
     );
@@ -132,7 +136,7 @@ export class App {
         this.asset = asset;
         this.images = images;
         this.lastError = null;
-        this.camera.setHome(this.store.peek().study === 'water' ? WATER_CAMERA : homeCamera(asset));
+        this.camera.setHome(this.cameraHome());
         await this.nextFrame();
         this.options.onWarnings?.(asset.warnings);
         this.options.onState?.('ready');
@@ -207,7 +211,9 @@ export class App {
     if (this.lost) return;
     const t0 = performance.now();
     this.resize();
-    this.stats = this.renderer.render(this.sceneModel(), this.camera, this.store.peek(), this.canvas.width, this.canvas.height);
+    const stats = this.renderer.render(this.frameDescription(this.canvas.width, this.canvas.height));
+    this.stats = stats;
+    this.reportShaderError(stats.shaderError);
     this.framesDrawn++;
     this.options.onFrame?.(performance.now() - t0);
     const waiters = this.frameWaiters;
@@ -218,25 +224,27 @@ export class App {
   /** Freezes the clock at `seconds` (the ?t= of shared links and tests) and redraws. */
   setTime(seconds: number): void {
     this.time = seconds;
-    this.renderer.time = seconds;
     this.requestRender();
   }
 
-  /** What is drawn: the loaded model, or the water study's grid. */
-  private sceneModel(): GpuModel | null {
+  /** The frame to draw now: the renderer keeps no scene state of its own. */
+  private frameDescription(width: number, height: number): Frame {
     const params = this.store.peek();
-    this.renderer.time = this.time;
-    if (params.study !== 'water' || this.lost) {
-      this.renderer.waterGrid = null;
-      return this.gpuModel;
-    }
-    const resolution = Number(params.waterResolution);
-    if (this.water?.resolution !== resolution) {
-      this.water?.model.dispose();
-      this.water = { resolution, model: new GpuModel(this.gl, waterGridAsset(resolution), []) };
-    }
-    this.renderer.waterGrid = { resolution, spacing: waterGridSpacing(resolution), halfSize: WATER_HALF_SIZE };
-    return this.water.model;
+    let scene = null;
+    if (params.study === 'water') scene = this.water ??= new WaterScene(this.gl, this.renderer.programs);
+    return { model: this.gpuModel, camera: this.camera, params, time: this.time, scene, transparent: this.options.alpha ?? false, width, height };
+  }
+
+  /** The camera home: the water study frames its sheet, anything else frames the model. */
+  private cameraHome(): Parameters<OrbitCamera['setHome']>[0] {
+    if (this.store.peek().study === 'water') return WATER_CAMERA_HOME;
+    return this.asset ? homeCamera(this.asset) : {};
+  }
+
+  private reportShaderError(message: string | null): void {
+    if (message === this.shaderError) return;
+    this.shaderError = message;
+    this.options.onShaderError?.(message);
   }
 
   /** PNG of the current view rendered off-screen at `scale` × the canvas size. */
@@ -244,7 +252,7 @@ export class App {
     const w = Math.round(this.canvas.width * scale);
     const h = Math.round(this.canvas.height * scale);
     return readPixelsToPng(this.gl, w, h, (width, height) => {
-      this.renderer.render(this.sceneModel(), this.camera, this.store.peek(), width, height);
+      this.renderer.render(this.frameDescription(width, height));
     });
   }
 
@@ -255,7 +263,7 @@ export class App {
       drawCalls: this.stats.drawCalls,
       width: this.canvas.width,
       height: this.canvas.height,
-      lastError: this.lastError ?? this.renderer.shaderError,
+      lastError: this.lastError ?? this.shaderError,
       warnings: [...this.warnings],
       model: this.modelName,
       framesDrawn: this.framesDrawn,
@@ -317,10 +325,8 @@ export class App {
     };
     const onRestored = (): void => {
       this.lost = false;
-      const old = this.renderer; // its programs died with the context; its settings carry over
-      this.renderer = new Renderer(this.gl);
-      this.renderer.transparent = old.transparent;
-      this.renderer.extraDefines = old.extraDefines;
+      // Every GL object died with the context; the next frame's description rebuilds the rest.
+      this.renderer = new Renderer(this.gl, { extraDefines: this.options.extraDefines });
       if (this.asset) this.gpuModel = new GpuModel(this.gl, this.asset, this.images);
       this.requestRender();
     };
@@ -337,7 +343,7 @@ export class App {
     for (const d of this.disposers) d();
     this.controls.dispose();
     this.gpuModel?.dispose();
-    this.water?.model.dispose();
+    this.water?.dispose();
     this.renderer.dispose();
   }
 }

@@ -33,8 +33,13 @@ export function startBench(url: URL): void {
     const store = new ParamStore();
     const checked = store.set(benchPresetParams(preset));
     if (checked.errors.length) throw new Error(`bench preset ${preset}: ${checked.errors.join('; ')}`);
-    app = new App(canvas, store, { antialias: false, maxPixelRatio: 1, zoom: false, fixedSize: { width: w, height: h } });
-    app.renderer.extraDefines = () => benchPresetDefines(preset);
+    app = new App(canvas, store, {
+      antialias: false,
+      maxPixelRatio: 1,
+      zoom: false,
+      fixedSize: { width: w, height: h },
+      extraDefines: benchPresetDefines(preset),
+    });
     await app.load(model);
     app.drawNow();
     app.gl.readPixels(0, 0, 1, 1, app.gl.RGBA, app.gl.UNSIGNED_BYTE, pixel);

@@ -91,6 +91,10 @@ async function boot(): Promise<void> {
         messages.clearGroup('model');
         for (const w of warnings) messages.show('warning', w, undefined, { group: 'model' });
       },
+      onShaderError: (message) => {
+        messages.clearGroup('shader');
+        if (message) messages.show('error', `A shader failed to compile (the last picture that worked stays): ${message}`, undefined, { group: 'shader' });
+      },
       onFrame: (cpuMs) => {
         monitor?.frame(cpuMs);
         session?.checkCamera();
@@ -109,10 +113,7 @@ async function boot(): Promise<void> {
     }
     return;
   }
-  if (page.transparent) {
-    app.renderer.transparent = true;
-    document.documentElement.classList.add('transparent');
-  }
+  if (page.transparent) document.documentElement.classList.add('transparent');
 
   // State from the link, before the first load (so the first frame already shows it).
   store.set(fromUrl.params);

@@ -82,7 +82,7 @@ export class GpuModel {
   private scope = new ResourceScope();
 
   constructor(
-    private gl: WebGL2RenderingContext,
+    gl: WebGL2RenderingContext,
     readonly asset: Asset,
     images: (ImageBitmap | null)[],
   ) {
@@ -141,7 +141,6 @@ export class GpuModel {
   dispose(): void {
     this.scope.dispose();
     this.primitives.length = 0;
-    void this.gl;
   }
 }
 

@@ -1,6 +1,7 @@
-// Draws one frame of the current model: picks the shader variant per primitive, uploads the
-// schema uniforms and the material, and draws opaque then blended primitives (back to front).
-// Knows nothing of the DOM beyond the GL context.
+// Draws one frame from a Frame description (model, camera, parameters, time, the study's scene,
+// transparency): computes the frame's defines once, picks each primitive's shader variant,
+// uploads the frame's uniforms once per program and the material per primitive, and draws
+// opaque then blended primitives (back to front). Knows nothing of the DOM beyond the GL context.
 
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import type { OrbitCamera } from '../scene/camera';
@@ -11,14 +12,13 @@ import type { GpuMaterial, GpuModel, GpuPrimitive, GpuTexture } from './gpu-mode
 import { hexToSrgb, paramDefines, uploadParamUniforms } from './uniforms';
 import { SHADER_SOURCES } from './shader-sources';
 import { withDerivedDefines } from './procedural-defines';
-import { WaterPass, type WaterGrid } from './water-pass';
+import { variantKey } from './include';
+import type { StudyScene } from './water-scene';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
 
 const ALPHA_MODES = { OPAQUE: 0, MASK: 1, BLEND: 2 } as const;
-/** Texture unit of the water height map (units 0–4 are the glTF material's). */
-const WATER_MAP_UNIT = 5;
 
 /** The glTF material's texture slots: their #define stem, uniform stem and texture unit (index). */
 function materialTextures(m: GpuMaterial): { define: string; uniform: string; texture: GpuTexture | null }[] {
@@ -31,28 +31,54 @@ function materialTextures(m: GpuMaterial): { define: string; uniform: string; te
   ];
 }
 
+/** Everything one frame depends on. The renderer keeps no scene state between frames, so a
+ *  restored context redraws from the same description. */
+export interface Frame {
+  model: GpuModel | null;
+  camera: OrbitCamera;
+  params: Readonly<Params>;
+  /** Seconds on the animation clock (u_time). */
+  time: number;
+  /** A nature study's own scene (the water grid), drawn instead of the model. */
+  scene: StudyScene | null;
+  /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
+  transparent: boolean;
+  width: number;
+  height: number;
+}
+
 export interface FrameStats {
   drawCalls: number;
   triangles: number;
+  /** The compile error of a variant this frame needed, or null when every variant compiled. */
+  shaderError: string | null;
 }
 
-/** Extra defines a caller adds for every primitive (the benchmark's presets use it). */
-export type DefineHook = (params: Readonly<Params>) => Defines;
+export interface RendererOptions {
+  /** Defines added to every mesh variant (the benchmark's presets). */
+  extraDefines?: Defines;
+}
+
+/** What a frame computes once and every primitive shares. */
+interface FrameInputs {
+  params: Readonly<Params>;
+  defines: Defines;
+  /** Key of `defines`: a primitive's program is looked up again only when it changes. */
+  definesKey: string;
+  time: number;
+  scene: StudyScene | null;
+  /** The drawn model's bounding sphere in its own units: noise space 'world' maps back to them. */
+  bounds: { center: readonly number[]; radius: number };
+  /** Programs whose frame-wide uniforms are already set this frame. */
+  uploaded: Set<Program>;
+  shaderError: string | null;
+}
 
 export class Renderer {
   readonly programs: ProgramCache;
-  /** Last shader compile error, shown in the page; the previous variant keeps drawing. */
-  shaderError: string | null = null;
-  extraDefines: DefineHook | null = null;
-  /** Seconds on the animation clock (u_time). */
-  time = 0;
-  /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
-  transparent = false;
-  /** The water study's grid while it is drawn (its height map is rendered each frame). */
-  waterGrid: WaterGrid | null = null;
-  private waterPass: WaterPass;
-  private waterMap: WebGLTexture | null = null;
-  private lastGood = new Map<GpuPrimitive, Program>();
+  /** Per primitive: its program for the frame defines it was last drawn with, and the last one that compiled. */
+  private chosen = new WeakMap<GpuPrimitive, { definesKey: string; program: Program | null }>();
+  private lastGood = new WeakMap<GpuPrimitive, Program>();
   private model = mat4.create();
   private normalMatrix = mat3.create();
   private view = mat4.create();
@@ -60,15 +86,17 @@ export class Renderer {
   private viewProjection = mat4.create();
   private eye = vec3.create();
 
-  constructor(private gl: WebGL2RenderingContext) {
+  constructor(
+    private gl: WebGL2RenderingContext,
+    private options: RendererOptions = {},
+  ) {
     this.programs = new ProgramCache(gl, SHADER_SOURCES);
-    this.waterPass = new WaterPass(gl, this.programs);
   }
 
-  /** Defines for one primitive under the current parameters. */
-  variant(prim: GpuPrimitive, params: Readonly<Params>): Defines {
+  /** Defines for one primitive under the frame's defines. */
+  private variant(prim: GpuPrimitive, frameDefines: Defines): Defines {
     const m = prim.material;
-    const d: Defines = { ...paramDefines(params), ...(this.extraDefines?.(params) ?? {}) };
+    const d: Defines = { ...frameDefines };
     if (prim.hasUv0) d.HAS_UV0 = true;
     if (prim.hasUv1) d.HAS_UV1 = true;
     if (prim.hasTangents) d.HAS_TANGENTS = true;
@@ -83,27 +111,40 @@ export class Renderer {
     return withDerivedDefines(d);
   }
 
-  /** Compiles every variant the model needs now, so the first frame does not stall later. */
-  warmUp(model: GpuModel, params: Readonly<Params>): void {
-    for (const prim of model.primitives) this.programFor(prim, params);
+  private frameInputs(params: Readonly<Params>, time: number, scene: StudyScene | null, model: GpuModel | null): FrameInputs {
+    const defines = { ...paramDefines(params), ...this.options.extraDefines };
+    const b = model?.asset.bounds;
+    // A model collapsed to a point was only centred, not scaled (gltf/normalise.ts).
+    const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
+    return { params, defines, definesKey: variantKey('', '', defines), time, scene, bounds, uploaded: new Set(), shaderError: null };
   }
 
-  render(model: GpuModel | null, camera: OrbitCamera, params: Readonly<Params>, width: number, height: number): FrameStats {
+  /** Compiles every variant the model needs now, so the first frame does not stall later. */
+  warmUp(model: GpuModel, params: Readonly<Params>): void {
+    const inputs = this.frameInputs(params, 0, null, model);
+    for (const prim of model.primitives) this.programFor(prim, inputs);
+  }
+
+  render(frame: Frame): FrameStats {
     const gl = this.gl;
+    const { params, camera, width, height } = frame;
     gl.viewport(0, 0, width, height);
     const bg = hexToSrgb(str(params, 'background'));
-    if (this.transparent) gl.clearColor(0, 0, 0, 0);
+    if (frame.transparent) gl.clearColor(0, 0, 0, 0);
     else gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.depthMask(true);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    const stats: FrameStats = { drawCalls: 0, triangles: 0 };
-    if (!model) return stats;
-    this.waterMap = null;
-    if (this.waterGrid && params.study === 'water') {
-      const map = this.waterPass.update(this.waterGrid, params, this.time);
-      if (map instanceof ShaderError) this.shaderError = map.message;
-      else this.waterMap = map;
+    let model = frame.model;
+    let sceneError: string | null = null;
+    if (frame.scene) {
+      const prepared = frame.scene.prepare(params, frame.time);
+      model = prepared.model;
+      sceneError = prepared.error?.message ?? null;
     }
+    const inputs = this.frameInputs(params, frame.time, frame.scene, model);
+    inputs.shaderError = sceneError;
+    const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
+    if (!model) return stats;
 
     camera.view(this.view);
     camera.projection(width / Math.max(1, height), this.projection);
@@ -127,47 +168,59 @@ export class Renderer {
     blended.sort((a, b) => b.depth - a.depth);
 
     gl.disable(gl.BLEND);
-    for (const prim of opaque) this.draw(prim, params, stats);
+    for (const prim of opaque) this.draw(prim, inputs, stats);
     if (blended.length) {
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA); // the shader writes premultiplied colour
       gl.depthMask(false);
-      for (const { prim } of blended) this.draw(prim, params, stats);
+      for (const { prim } of blended) this.draw(prim, inputs, stats);
       gl.depthMask(true);
       gl.disable(gl.BLEND);
     }
     gl.bindVertexArray(null);
+    stats.shaderError = inputs.shaderError;
     return stats;
   }
 
-  private programFor(prim: GpuPrimitive, params: Readonly<Params>): Program | null {
-    const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, params));
+  /** The primitive's program under this frame's defines; on a compile error, its last good one. */
+  private programFor(prim: GpuPrimitive, inputs: FrameInputs): Program | null {
+    const cached = this.chosen.get(prim);
+    if (cached?.definesKey === inputs.definesKey && cached.program) return cached.program;
+    const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines));
+    let program: Program | null;
     if (p instanceof ShaderError) {
-      this.shaderError = p.message;
-      return this.lastGood.get(prim) ?? null;
+      inputs.shaderError = p.message;
+      program = this.lastGood.get(prim) ?? null;
+      // Not memoised: the error must be reported by every frame that still asks for this variant.
+      return program;
     }
     this.lastGood.set(prim, p);
+    this.chosen.set(prim, { definesKey: inputs.definesKey, program: p });
     return p;
   }
 
-  private draw(prim: GpuPrimitive, params: Readonly<Params>, stats: FrameStats): void {
+  /** Uniforms that are the same for every primitive of the frame, once per program. */
+  private uploadFrameUniforms(program: Program, inputs: FrameInputs): void {
+    if (inputs.uploaded.has(program)) return;
+    inputs.uploaded.add(program);
     const gl = this.gl;
-    const program = this.programFor(prim, params);
-    if (!program) return;
-    gl.useProgram(program.handle);
     gl.uniformMatrix4fv(program.location('u_model'), false, this.model);
     gl.uniformMatrix3fv(program.location('u_normalMatrix'), false, this.normalMatrix);
     gl.uniformMatrix4fv(program.location('u_viewProjection'), false, this.viewProjection);
     gl.uniform3fv(program.location('u_cameraPosition'), this.eye);
-    gl.uniform1f(program.location('u_time'), this.time);
-    if (this.waterGrid && this.waterMap) {
-      gl.activeTexture(gl.TEXTURE0 + WATER_MAP_UNIT);
-      gl.bindTexture(gl.TEXTURE_2D, this.waterMap);
-      gl.uniform1i(program.location('u_waterHeightMap'), WATER_MAP_UNIT);
-      gl.uniform1f(program.location('u_gridSpacing'), this.waterGrid.spacing);
-      gl.uniform1f(program.location('u_gridHalfSize'), this.waterGrid.halfSize);
-    }
-    uploadParamUniforms(gl, program, params);
+    gl.uniform1f(program.location('u_time'), inputs.time);
+    gl.uniform3fv(program.location('u_modelOrigin'), inputs.bounds.center);
+    gl.uniform1f(program.location('u_modelRadius'), inputs.bounds.radius);
+    inputs.scene?.bind(program);
+    uploadParamUniforms(gl, program, inputs.params);
+  }
+
+  private draw(prim: GpuPrimitive, inputs: FrameInputs, stats: FrameStats): void {
+    const gl = this.gl;
+    const program = this.programFor(prim, inputs);
+    if (!program) return;
+    gl.useProgram(program.handle);
+    this.uploadFrameUniforms(program, inputs);
     this.uploadMaterial(program, prim);
 
     if (prim.material.desc.doubleSided) gl.disable(gl.CULL_FACE);
@@ -203,8 +256,6 @@ export class Renderer {
   }
 
   dispose(): void {
-    this.waterPass.dispose();
     this.programs.dispose();
-    this.lastGood.clear();
   }
 }
