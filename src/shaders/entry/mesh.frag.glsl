@@ -90,6 +90,9 @@ uniform float u_exposure;
 #ifdef PROCEDURAL
 // The noise field (schema group Noise) and its layers; see src/params/procedural.ts.
 uniform float u_time;
+// The model's bounding sphere in its own units: normalised model space → the file's units.
+uniform vec3 u_modelOrigin;
+uniform float u_modelRadius;
 uniform float u_noiseScale;
 uniform vec3 u_noiseOffset;
 uniform int u_noiseSeed;
@@ -211,7 +214,7 @@ void main() {
 #if NOISE_SPACE == 2
   vec3 p = vec3(uv0, 0.0);
 #elif NOISE_SPACE == 1
-  vec3 p = v_worldPosition;
+  vec3 p = v_modelPosition * u_modelRadius + u_modelOrigin; // the file's own units (metres in glTF)
 #else
   vec3 p = v_modelPosition;
 #endif
