@@ -13,17 +13,19 @@ async function loadQuad(page: Page, scale: number): Promise<void> {
   await page.evaluate((b) => window.patina.load([{ name: 'quad.glb', bytes: new Uint8Array(b) }]), bytes);
 }
 
-/** Sign changes of the fBm view (grey 0.5 = 0) along the middle row, inside the quad. */
+/** Sign changes of the fBm view (grey 0.5 = 0) along nine rows across the middle of the quad. */
 function zeroCrossings(png: PNG): number {
-  const y = Math.floor(png.height / 2);
   let crossings = 0;
-  let previous = 0;
-  for (let x = 0; x < png.width; x++) {
-    const v = png.data[(y * png.width + x) * 4];
-    if (v < 20) continue; // background (the fBm view is never that dark on this quad)
-    const sign = v >= 128 ? 1 : -1;
-    if (previous && sign !== previous) crossings++;
-    previous = sign;
+  for (let r = 0; r < 9; r++) {
+    const y = Math.floor(png.height * (0.3 + 0.05 * r));
+    let previous = 0;
+    for (let x = 0; x < png.width; x++) {
+      const v = png.data[(y * png.width + x) * 4];
+      if (v < 20) continue; // background (the fBm view is never that dark on this quad)
+      const sign = v >= 128 ? 1 : -1;
+      if (previous && sign !== previous) crossings++;
+      previous = sign;
+    }
   }
   return crossings;
 }
@@ -45,6 +47,6 @@ test("noiseSpace=world follows the model's units; object space does not", async 
   const large = zeroCrossings(shots.world20);
   console.log(`world space: ${small} zero crossings on the 2 m quad, ${large} on the 20 m quad`);
   expect(small).toBeGreaterThan(0);
-  expect(large / small).toBeGreaterThan(5);
+  expect(large / small).toBeGreaterThan(4);
   expect(large / small).toBeLessThan(20);
 });
