@@ -5,7 +5,7 @@ import type { App, AppInfo } from './app';
 import type { ParamStore } from './params/store';
 import type { Params } from './params/schema';
 import type { CheckedPartial } from './params/validate';
-import type { CameraPose } from './params/url';
+import type { CameraPose } from './params/camera-pose';
 import type { BundledModel, Session } from './session';
 import { filesFromFileList, type InputFile } from './gltf/load';
 
@@ -31,7 +31,7 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
   return {
     ready,
     get: () => store.get(),
-    set: (partial) => store.set(partial),
+    set: (partial) => store.setFromInput(partial), // the console can send anything: checked at run time
     models: () => session.models.map((m) => ({ ...m })),
     async load(source) {
       if (typeof source === 'string') return session.load(source);

@@ -5,7 +5,8 @@ import type { Defines } from './render/program-cache';
 
 /** The contract's three, plus Patina's own `water` (the 512 × 512 animated grid of the water study). */
 /** Grid of the water bench preset (?waterRes= overrides it, for scaling runs). */
-const BENCH_WATER_RESOLUTION = new URLSearchParams(location.search).get('waterRes') ?? '512';
+// From the page URL, so only a cast here: store.set checks it against the schema and the bench refuses a bad one.
+const BENCH_WATER_RESOLUTION = (new URLSearchParams(location.search).get('waterRes') ?? '512') as Params['waterResolution'];
 
 export type BenchPreset = 'flat' | 'pbr' | 'corrosion' | 'water';
 

@@ -11,9 +11,10 @@ const FRACTALS = [
   { value: 'marble', label: 'Marble  |sin(k·axis + s·fBm)|' },
 ] as const;
 
-const NOISE: ParamDef[] = [
+const NOISE = [
   {
     id: 'noiseSpace', group: 'Noise', label: 'Noise space', type: 'enum', default: 'object', define: 'NOISE_SPACE',
+    proceduralOnly: true,
     options: [
       { value: 'object', label: 'Object (normalised)' },
       { value: 'world', label: 'World' },
@@ -35,30 +36,38 @@ const NOISE: ParamDef[] = [
   },
   {
     id: 'frequency', group: 'Noise', label: 'Frequency', type: 'number', default: 4, min: 0.1, max: 64, step: 0.1, uniform: 'u_frequency',
+    waterPass: true,
     doc: 'Multiplies the coordinates passed to the first octave: higher frequency, smaller features. The thesis uses 4.',
   },
   {
     id: 'amplitude', group: 'Noise', label: 'Amplitude', type: 'number', default: 0.5, min: 0, max: 2, step: 0.01, uniform: 'u_amplitude',
+    waterPass: true,
     doc: "Multiplies the first octave's result: how strong the noise is overall. The thesis uses 0.5.",
   },
   {
     id: 'persistence', group: 'Noise', label: 'Persistence', type: 'number', default: 0.5, min: 0, max: 1, step: 0.01, uniform: 'u_persistence',
+    waterPass: true,
     doc: 'Multiplies the amplitude after each octave (usually below 1): low values keep only the coarse shapes, high values keep the fine grain strong.',
   },
   {
     id: 'lacunarity', group: 'Noise', label: 'Lacunarity', type: 'number', default: 2, min: 1, max: 4, step: 0.01, uniform: 'u_lacunarity',
+    waterPass: true,
     doc: 'Multiplies the frequency after each octave: 2 doubles the detail per octave.',
   },
   {
     id: 'octaves', group: 'Noise', label: 'Octaves', type: 'number', default: 4, min: 1, max: 8, step: 1, integer: true, define: 'NOISE_OCTAVES',
+    waterPass: true,
+    proceduralOnly: true,
     doc: 'How many noise layers of rising frequency are summed. Each one adds finer detail and costs one more noise evaluation per pixel. It is compiled into the shader (a constant loop the GPU can unroll).',
   },
   {
     id: 'bandLimit', group: 'Noise', label: 'Band-limit octaves', type: 'boolean', default: true, define: 'BAND_LIMIT',
+    proceduralOnly: true,
     doc: 'Fades out octaves finer than a pixel, so a distant or dense mesh does not fill with speckle. Turn off to see the aliasing it prevents.',
   },
   {
     id: 'marbleAxis', group: 'Noise', label: 'Marble axis', type: 'enum', default: 'x', define: 'MARBLE_AXIS',
+    proceduralOnly: true,
     options: [
       { value: 'x', label: 'X (vertical veins)' },
       { value: 'y', label: 'Y (horizontal veins)' },
@@ -78,16 +87,22 @@ const NOISE: ParamDef[] = [
     id: 'noiseFlow', group: 'Noise', label: 'Flow (units/s)', type: 'vec3', default: [0, 0, 0], min: -5, max: 5, step: 0.01, uniform: 'u_noiseFlow',
     doc: 'Moves the noise through space over time, so any layer can animate. Zero keeps the surface still.',
   },
-];
+] as const satisfies readonly ParamDef[];
+
+type Fractal = (typeof FRACTALS)[number]['value'];
+
+/** Which fractal of the noise field drives a layer; the five share one option list and one set of named defines. */
+function fractalParam<Id extends string>(id: Id, group: string, label: string, define: string, fractal: Fractal, doc: string) {
+  return {
+    id, group, label, type: 'enum', default: fractal, define, defineConstants: 'FRACTAL', proceduralOnly: true, options: FRACTALS, doc,
+  } as const satisfies ParamDef;
+}
 
 /** amount, contrast, bias of a layer: weight = amount · clamp(contrast · f + bias, 0, 1). */
-function weightParams(prefix: string, group: string, fractal: string, amount: number, contrast: number, bias: number): ParamDef[] {
+function weightParams<P extends string>(prefix: P, group: string, fractal: Fractal, amount: number, contrast: number, bias: number) {
   return [
-    {
-      id: `${prefix}Fractal`, group, label: 'Fractal', type: 'enum', default: fractal, define: `${prefix.toUpperCase()}_FRACTAL`,
-      options: FRACTALS,
-      doc: 'Which fractal of the noise field drives this layer. Turbulence gives light, patchy dirt; fBm gives heavier, blotchy dirt (thesis Figures 13–14).',
-    },
+    fractalParam(`${prefix}Fractal`, group, 'Fractal', `${prefix.toUpperCase()}_FRACTAL`, fractal,
+      'Which fractal of the noise field drives this layer. Turbulence gives light, patchy dirt; fBm gives heavier, blotchy dirt (thesis Figures 13–14).'),
     {
       id: `${prefix}Amount`, group, label: 'Amount', type: 'number', default: amount, min: 0, max: 1, step: 0.01, uniform: `u_${prefix}Amount`,
       doc: 'How much of the layer is applied at most: 0 is none, 1 is all of it where the noise is strongest.',
@@ -100,12 +115,13 @@ function weightParams(prefix: string, group: string, fractal: string, amount: nu
       id: `${prefix}Bias`, group, label: 'Bias', type: 'number', default: bias, min: -1, max: 1, step: 0.01, uniform: `u_${prefix}Bias`,
       doc: 'Added to the noise value before clamping: raise it to spread the layer over more of the surface, lower it to keep only the strongest spots.',
     },
-  ];
+  ] as const satisfies readonly ParamDef[];
 }
 
-const DIRT: ParamDef[] = [
+const DIRT = [
   {
     id: 'dirtOn', group: 'Dirt', label: 'Dirt colour', type: 'boolean', default: false, define: 'DIRT_LAYER',
+    layer: true,
     doc: "The thesis' dirt: colour = mix(object colour, dirt colour, a), with a taken from the noise (Figures 13–14).",
   },
   {
@@ -113,11 +129,12 @@ const DIRT: ParamDef[] = [
     doc: 'The colour of the dirt; the thesis uses a light brown over a white object.',
   },
   ...weightParams('dirt', 'Dirt', 'turbulence', 1, 1, 0),
-];
+] as const satisfies readonly ParamDef[];
 
-const ROUGHNESS: ParamDef[] = [
+const ROUGHNESS = [
   {
     id: 'roughnessNoiseOn', group: 'Worn roughness', label: 'Noise into roughness', type: 'boolean', default: false, define: 'ROUGHNESS_LAYER',
+    layer: true,
     doc: 'Noise in place of a roughness map: some parts become smoother than others and the object looks worn (Figure 15a).',
   },
   {
@@ -125,19 +142,21 @@ const ROUGHNESS: ParamDef[] = [
     doc: 'The roughness the surface reaches where the noise is strongest.',
   },
   ...weightParams('roughness', 'Worn roughness', 'fbm', 1, 0.5, 0.5),
-];
+] as const satisfies readonly ParamDef[];
 
-const ALBEDO: ParamDef[] = [
+const ALBEDO = [
   {
     id: 'albedoNoiseOn', group: 'Albedo noise', label: 'Noise into albedo', type: 'boolean', default: false, define: 'ALBEDO_LAYER',
+    layer: true,
     doc: 'Noise in place of an albedo map: the base colour is darkened by the noise, a dirty look. Less convincing on metals, whose albedo tints reflections rather than diffuse light (Figure 15b).',
   },
   ...weightParams('albedo', 'Albedo noise', 'fbm', 1, 0.5, 0.5),
-];
+] as const satisfies readonly ParamDef[];
 
-const METALLIC: ParamDef[] = [
+const METALLIC = [
   {
     id: 'metallicNoiseOn', group: 'Metallic noise', label: 'Noise into metallic', type: 'boolean', default: false, define: 'METALLIC_LAYER',
+    layer: true,
     doc: 'Noise in place of a metallic map: patches of the metal turn dielectric, like oxide or grime on bare metal.',
   },
   {
@@ -145,20 +164,19 @@ const METALLIC: ParamDef[] = [
     doc: 'The metallic value the surface reaches where the noise is strongest.',
   },
   ...weightParams('metallic', 'Metallic noise', 'fbm', 1, 1, 0),
-];
+] as const satisfies readonly ParamDef[];
 
-const BUMP: ParamDef[] = [
+const BUMP = [
   {
     id: 'bumpOn', group: 'Bump', label: 'Procedural bump', type: 'boolean', default: false, define: 'BUMP_LAYER',
+    layer: true,
     doc: 'Perturbs the shading normal with a height h(p) = min(threshold, f(p)): scratches, corrosion or cracks with no geometry change (thesis 3.2).',
   },
-  {
-    id: 'bumpFractal', group: 'Bump', label: 'Height function f', type: 'enum', default: 'fbm', define: 'BUMP_FRACTAL',
-    options: FRACTALS,
-    doc: 'Turbulence gives scratches, fBm corrosion, marble cracks (Figures 17, 18, 19).',
-  },
+  fractalParam('bumpFractal', 'Bump', 'Height function f', 'BUMP_FRACTAL', 'fbm',
+    'Turbulence gives scratches, fBm corrosion, marble cracks (Figures 17, 18, 19).'),
   {
     id: 'bumpThresholdOn', group: 'Bump', label: 'Clamp with threshold', type: 'boolean', default: true, define: 'BUMP_THRESHOLD',
+    proceduralOnly: true,
     doc: 'h = min(threshold, f). Unclamped, every point is perturbed and the surface looks "polluted" (Figures 17a, 18a, 19a).',
   },
   {
@@ -171,21 +189,24 @@ const BUMP: ParamDef[] = [
   },
   {
     id: 'bumpInvert', group: 'Bump', label: 'Invert', type: 'boolean', default: false, define: 'BUMP_INVERT',
+    proceduralOnly: true,
     doc: 'Turns pits into ridges.',
   },
   {
     id: 'bumpMethod', group: 'Bump', label: 'Method', type: 'enum', default: 'analytic', define: 'BUMP_METHOD',
+    proceduralOnly: true,
     options: [
       { value: 'analytic', label: 'Analytic gradient' },
       { value: 'thesis', label: "Thesis (screen-space neighbours)" },
     ],
     doc: "Analytic: the normal tilts by the height's exact gradient, one noise evaluation per octave. Thesis: the height is sampled at four screen-space neighbours and the normal is their cross product — the original method, 4× the work and blocky up close.",
   },
-];
+] as const satisfies readonly ParamDef[];
 
-const RELIEF: ParamDef[] = [
+const RELIEF = [
   {
     id: 'reliefOn', group: 'Relief colour', label: 'Colour in the relief', type: 'boolean', default: false, define: 'RELIEF_LAYER',
+    layer: true,
     doc: 'Paints rust, paint or grime into the bumped valleys, driven by the same height as the bump, so colour lands exactly where the relief is (Figure 21).',
   },
   {
@@ -208,11 +229,12 @@ const RELIEF: ParamDef[] = [
     id: 'reliefMetallic', group: 'Relief colour', label: 'Metallic', type: 'number', default: 0, min: 0, max: 1, step: 0.01, uniform: 'u_reliefMetallic',
     doc: 'Metallic value in the valleys (rust and paint are dielectrics: 0).',
   },
-];
+] as const satisfies readonly ParamDef[];
 
-const TEACHING: ParamDef[] = [
+const TEACHING = [
   {
     id: 'debugView', group: 'Pipeline stage', label: 'Show', type: 'enum', default: 'final', define: 'DEBUG_VIEW',
+    proceduralOnly: true,
     options: [
       { value: 'final', label: 'Final image' },
       { value: 'fbm', label: 'Noise field: fBm' },
@@ -227,6 +249,8 @@ const TEACHING: ParamDef[] = [
     ],
     doc: 'Shows one stage of the pipeline instead of the lit image: the raw noise, the bump height, the perturbed normal, or a material channel after the layers.',
   },
-];
+] as const satisfies readonly ParamDef[];
 
-export const PROCEDURAL_PARAMS: readonly ParamDef[] = [...NOISE, ...DIRT, ...ROUGHNESS, ...ALBEDO, ...METALLIC, ...BUMP, ...RELIEF, ...TEACHING];
+export const PROCEDURAL_PARAMS = [
+  ...NOISE, ...DIRT, ...ROUGHNESS, ...ALBEDO, ...METALLIC, ...BUMP, ...RELIEF, ...TEACHING,
+] as const satisfies readonly ParamDef[];

@@ -4,15 +4,19 @@
 // A parameter is either a uniform (cheap to change every frame) or a define (switches shader
 // variant). Values are stored in UI space — sRGB hex colours, degrees — and converted once at
 // upload (see render/uniforms.ts).
+//
+// The table is typed `as const satisfies`, so its ids stay literal: `ParamId` is their union and
+// `Params` maps each id to its value type. A mistyped id anywhere in src/ fails `tsc`; ids that
+// come from outside (URL, postMessage, settings files, patina.set) are checked at run time.
 
 import { PROCEDURAL_PARAMS } from './procedural';
 import { STUDY_PARAMS } from './studies';
 
 export type Vec3Value = [number, number, number];
 
-interface Base {
+interface Base<Id extends string> {
   /** Stable id, also the URL key and the postMessage key. Never rename. */
-  id: string;
+  id: Id;
   group: string;
   label: string;
   /** One or two sentences in the thesis' terms: what it does and what to look for. */
@@ -21,9 +25,15 @@ interface Base {
   uniform?: string;
   /** GLSL #define it switches, if any (for enums: the define gets the option's index). */
   define?: string;
+  /** Switches a procedural layer on: the noise block is compiled in, and flowing noise animates. */
+  layer?: boolean;
+  /** Its define matters only inside the procedural block (dropped when nothing reads the noise). */
+  proceduralOnly?: boolean;
+  /** Read by the water study's height pass: a change recomputes the height map. */
+  waterPass?: boolean;
 }
 
-export interface NumberParam extends Base {
+export interface NumberParam<Id extends string = string> extends Base<Id> {
   type: 'number';
   default: number;
   min: number;
@@ -32,34 +42,40 @@ export interface NumberParam extends Base {
   /** Integer-valued (octaves…); stored and sent as an int. */
   integer?: boolean;
 }
-export interface BooleanParam extends Base {
+export interface BooleanParam<Id extends string = string> extends Base<Id> {
   type: 'boolean';
   default: boolean;
 }
-export interface ColorParam extends Base {
+export interface ColorParam<Id extends string = string> extends Base<Id> {
   type: 'color';
   /** sRGB "#rrggbb". Uploaded as linear RGB. */
   default: string;
 }
-export interface EnumParam extends Base {
+export interface EnumOption {
+  value: string;
+  label: string;
+}
+export interface EnumParam<Id extends string = string> extends Base<Id> {
   type: 'enum';
   default: string;
-  options: readonly { value: string; label: string }[];
+  options: readonly EnumOption[];
+  /** Prefix of the named option constants (`FRACTAL_FBM`…); the define's own name when absent. */
+  defineConstants?: string;
 }
-export interface Vec3Param extends Base {
+export interface Vec3Param<Id extends string = string> extends Base<Id> {
   type: 'vec3';
-  default: Vec3Value;
+  default: readonly [number, number, number];
   min: number;
   max: number;
   step: number;
 }
 
-export type ParamDef = NumberParam | BooleanParam | ColorParam | EnumParam | Vec3Param;
+export type ParamDef<Id extends string = string> = NumberParam<Id> | BooleanParam<Id> | ColorParam<Id> | EnumParam<Id> | Vec3Param<Id>;
 export type ParamValue = number | boolean | string | Vec3Value;
 
 // ---------------------------------------------------------------------------------------------
 
-const MATERIAL: ParamDef[] = [
+const MATERIAL = [
   {
     id: 'materialOverride', group: 'Material', label: 'Override material', type: 'boolean', default: false,
     define: 'MATERIAL_OVERRIDE',
@@ -81,17 +97,18 @@ const MATERIAL: ParamDef[] = [
     id: 'ao', group: 'Material', label: 'Ambient occlusion', type: 'number', default: 1, min: 0, max: 1, step: 0.01, uniform: 'u_ao',
     doc: 'Scales the ambient term: 1 means fully open to the surroundings, lower darkens the whole surface as if in a cavity.',
   },
-];
+] as const satisfies readonly ParamDef[];
 
-const LIGHT_POSITIONS: Vec3Value[] = [
+const LIGHT_POSITIONS = [
   [-10, 10, 10],
   [10, 10, 10],
   [-10, -10, 10],
   [10, -10, 10],
-];
+] as const;
 
-function lightParams(i: number): ParamDef[] {
-  const n = i + 1;
+/** The four parameters of point light n (1–4); the ids stay literal (`light${n}On`…). */
+function lightParams<N extends 1 | 2 | 3 | 4>(n: N) {
+  const i = n - 1;
   const group = `Light ${n}`;
   return [
     {
@@ -112,10 +129,10 @@ function lightParams(i: number): ParamDef[] {
       uniform: `u_lightIntensity[${i}]`,
       doc: 'Radiance at distance 1. It falls off as 1/d², so lights 17 units away need a few hundred.',
     },
-  ];
+  ] as const satisfies readonly ParamDef[];
 }
 
-const RENDERING: ParamDef[] = [
+const RENDERING = [
   {
     id: 'shading', group: 'Rendering', label: 'Shading model', type: 'enum', default: 'pbr', define: 'SHADING',
     options: [
@@ -146,16 +163,16 @@ const RENDERING: ParamDef[] = [
     id: 'background', group: 'Rendering', label: 'Background', type: 'color', default: '#0d0d0d',
     doc: 'Colour behind the model.',
   },
-];
+] as const satisfies readonly ParamDef[];
 
-const VIEW: ParamDef[] = [
+const VIEW = [
   {
     id: 'autorotate', group: 'View', label: 'Auto-rotate (°/s)', type: 'number', default: 0, min: -180, max: 180, step: 1,
     doc: 'Turns the camera around the model at this many degrees per second. 0 stops it.',
   },
-];
+] as const satisfies readonly ParamDef[];
 
-const TIME: ParamDef[] = [
+const TIME = [
   {
     id: 'play', group: 'Time', label: 'Play', type: 'boolean', default: true,
     doc: 'Runs the clock of animated noise (flowing layers, water, clouds, the boiling sun). Paused, nothing is redrawn.',
@@ -164,37 +181,87 @@ const TIME: ParamDef[] = [
     id: 'timeSpeed', group: 'Time', label: 'Speed', type: 'number', default: 1, min: 0, max: 5, step: 0.05,
     doc: 'How fast the clock runs: 1 is real time.',
   },
-];
+] as const satisfies readonly ParamDef[];
 
-export const PARAMS: readonly ParamDef[] = [
+const TABLE = [
   ...MATERIAL,
   ...PROCEDURAL_PARAMS,
   ...STUDY_PARAMS,
-  ...[0, 1, 2, 3].flatMap(lightParams),
+  ...lightParams(1),
+  ...lightParams(2),
+  ...lightParams(3),
+  ...lightParams(4),
   ...RENDERING,
   ...VIEW,
   ...TIME,
-];
+] as const satisfies readonly ParamDef[];
 
-export const PARAM_BY_ID: ReadonlyMap<string, ParamDef> = new Map(PARAMS.map((p) => [p.id, p]));
+type Entry = (typeof TABLE)[number];
 
-export type Params = Record<string, ParamValue>;
+/** Every parameter id, as a union of string literals. */
+export type ParamId = Entry['id'];
 
-export function defaults(): Params {
-  return Object.fromEntries(PARAMS.map((p) => [p.id, cloneValue(p.default)]));
+/** A schema entry whose id is one of the schema's own. */
+export type SchemaParam = ParamDef<ParamId>;
+
+type ValueOf<D> = D extends { type: 'number' }
+  ? number
+  : D extends { type: 'boolean' }
+    ? boolean
+    : D extends { type: 'color' }
+      ? string
+      : D extends { type: 'enum'; options: readonly (infer O)[] }
+        ? O extends { value: infer V } ? V : never
+        : D extends { type: 'vec3' }
+          ? Vec3Value
+          : never;
+
+/** The value of every parameter: number, boolean, "#rrggbb", the enum's option values, or [x, y, z]. */
+export type Params = { [D in Entry as D['id']]: ValueOf<D> };
+
+/**
+ * The same values seen as id → any parameter value: for generic code that writes by id
+ * (the store, the validators), where the id's own value type is checked at run time.
+ */
+export type ParamValues = Record<ParamId, ParamValue>;
+
+/** Ids whose value is of type T (e.g. ParamIdOf<number>). */
+export type ParamIdOf<T> = { [K in ParamId]: Params[K] extends T ? K : never }[ParamId];
+
+export const PARAMS: readonly SchemaParam[] = TABLE;
+
+export const PARAM_BY_ID: ReadonlyMap<string, SchemaParam> = new Map(PARAMS.map((p) => [p.id, p]));
+
+/** Run-time check for an id that came from outside (URL, postMessage, a file, the console). */
+export function isParamId(id: string): id is ParamId {
+  return PARAM_BY_ID.has(id);
 }
 
-export function cloneValue<T extends ParamValue>(v: T): T {
+export function defaults(): Params {
+  return Object.fromEntries(PARAMS.map((p) => [p.id, cloneValue(p.default)])) as Params;
+}
+
+export function cloneValue<T extends ParamValue | readonly [number, number, number]>(v: T): T {
   return (Array.isArray(v) ? [...v] : v) as T;
 }
 
-/** Typed read helpers: the store holds ParamValue, these narrow it at the use site. */
-export const num = (p: Params, id: string): number => p[id] as number;
-export const bool = (p: Params, id: string): boolean => p[id] as boolean;
-export const str = (p: Params, id: string): string => p[id] as string;
-export const vec3 = (p: Params, id: string): Vec3Value => p[id] as Vec3Value;
+/** Typed read helpers for generic code: the id must be a parameter of that type. */
+export const num = (p: Readonly<Params>, id: ParamIdOf<number>): number => p[id];
+export const bool = (p: Readonly<Params>, id: ParamIdOf<boolean>): boolean => p[id];
+export const str = (p: Readonly<Params>, id: ParamIdOf<string>): string => p[id];
+export const vec3 = (p: Readonly<Params>, id: ParamIdOf<Vec3Value>): Vec3Value => p[id];
 
 /** Index of an enum's value, for its #define. */
 export function enumIndex(def: EnumParam, value: string): number {
   return Math.max(0, def.options.findIndex((o) => o.value === value));
 }
+
+// --- lists that follow from the schema's fields ----------------------------------------------
+
+const idsWhere = (pick: (p: SchemaParam) => boolean | undefined): readonly ParamId[] => PARAMS.filter(pick).map((p) => p.id);
+
+/** Parameters that switch a procedural layer on (dirt, worn roughness, …). */
+export const LAYER_PARAMS = idsWhere((p) => p.layer);
+
+/** Parameters the water study's height pass reads: the key of its cached height map. */
+export const WATER_PASS_PARAMS = idsWhere((p) => p.waterPass);

@@ -1,9 +1,9 @@
 // Typed parameter values with clamping and change notification. No DOM, no GL.
 
-import { PARAMS, cloneValue, defaults, type ParamValue, type Params } from './schema';
+import { PARAMS, cloneValue, defaults, type ParamId, type ParamValue, type ParamValues, type Params } from './schema';
 import { checkPartial, type CheckedPartial } from './validate';
 
-export type Listener = (changed: ReadonlySet<string>, params: Readonly<Params>) => void;
+export type Listener = (changed: ReadonlySet<ParamId>, params: Readonly<Params>) => void;
 
 function same(a: ParamValue, b: ParamValue): boolean {
   if (Array.isArray(a) && Array.isArray(b)) return a.every((x, i) => x === b[i]);
@@ -15,7 +15,7 @@ export class ParamStore {
   private listeners = new Set<Listener>();
 
   get(): Params {
-    return Object.fromEntries(Object.entries(this.values).map(([k, v]) => [k, cloneValue(v)]));
+    return Object.fromEntries(Object.entries(this.values).map(([k, v]) => [k, cloneValue(v)])) as Params;
   }
 
   /** Read without copying, for the renderer's hot path. */
@@ -25,14 +25,24 @@ export class ParamStore {
 
   /**
    * Applies the valid part of `partial` (clamping out-of-range numbers) and reports what was
-   * refused. Callers that must be all-or-nothing (postMessage, import) check the result first.
+   * refused. Typed: a mistyped id does not compile. Values are still checked (ranges, integers).
    */
-  set(partial: unknown): CheckedPartial {
-    const checked = checkPartial(partial);
-    const changed = new Set<string>();
-    for (const [id, v] of Object.entries(checked.values)) {
-      if (!same(this.values[id], v)) {
-        this.values[id] = cloneValue(v);
+  set(partial: Partial<Params>): CheckedPartial {
+    return this.setFromInput(partial);
+  }
+
+  /**
+   * The same for data from outside (the console, a file, a message): anything may come in, and
+   * unknown ids or wrong types are refused. Callers that must be all-or-nothing (postMessage,
+   * import) check the result first.
+   */
+  setFromInput(input: unknown): CheckedPartial {
+    const checked = checkPartial(input);
+    const changed = new Set<ParamId>();
+    const values: ParamValues = this.values;
+    for (const [id, v] of Object.entries(checked.values) as [ParamId, ParamValue][]) {
+      if (!same(values[id], v)) {
+        values[id] = cloneValue(v);
         changed.add(id);
       }
     }
@@ -40,10 +50,9 @@ export class ParamStore {
     return checked;
   }
 
-  reset(ids?: readonly string[]): void {
-    const d = defaults();
-    const partial = Object.fromEntries((ids ?? PARAMS.map((p) => p.id)).map((id) => [id, d[id]]));
-    this.set(partial);
+  reset(ids?: readonly ParamId[]): void {
+    const d: ParamValues = defaults();
+    this.setFromInput(Object.fromEntries((ids ?? PARAMS.map((p) => p.id)).map((id) => [id, d[id]])));
   }
 
   subscribe(listener: Listener): () => void {
@@ -51,7 +60,7 @@ export class ParamStore {
     return () => this.listeners.delete(listener);
   }
 
-  private emit(changed: Set<string>): void {
+  private emit(changed: Set<ParamId>): void {
     for (const l of this.listeners) l(changed, this.values);
   }
 }

@@ -6,9 +6,10 @@ import type { ParamDef } from './schema';
 
 const G = 'Nature study';
 
-export const STUDY_PARAMS: readonly ParamDef[] = [
+export const STUDY_PARAMS = [
   {
     id: 'study', group: G, label: 'Study', type: 'enum', default: 'none', define: 'STUDY',
+    proceduralOnly: true,
     options: [
       { value: 'none', label: 'None (the model)' },
       { value: 'clouds', label: 'Clouds (Figure 4)' },
@@ -78,18 +79,23 @@ export const STUDY_PARAMS: readonly ParamDef[] = [
   },
   {
     id: 'waterHeight', group: G, label: 'Wave height', type: 'number', default: 0.12, min: 0, max: 0.5, step: 0.005, uniform: 'u_waterHeight',
+    waterPass: true,
     doc: 'Scales the fBm height of the waves (the grid spans about 1.4 units).',
   },
   {
     id: 'waterFlow', group: G, label: 'Flow', type: 'number', default: 0.3, min: -2, max: 2, step: 0.01, uniform: 'u_waterFlow',
+    waterPass: true,
     doc: 'How fast the pattern travels along the grid: the y + t·flow term of the thesis.',
   },
   {
     id: 'waterSpeed', group: G, label: 'Churn', type: 'number', default: 0.4, min: 0, max: 2, step: 0.01, uniform: 'u_waterSpeed',
+    waterPass: true,
     doc: 'How fast the waves change shape in place: time as the third noise coordinate.',
   },
   {
     id: 'waterNormals', group: G, label: 'Wave normals', type: 'enum', default: 'analytic', define: 'WATER_NORMALS',
+    waterPass: true,
+    proceduralOnly: true,
     options: [
       { value: 'analytic', label: 'Analytic gradient' },
       { value: 'thesis', label: 'Thesis: grid neighbours (Figure 7)' },
@@ -100,4 +106,4 @@ export const STUDY_PARAMS: readonly ParamDef[] = [
     id: 'waterColor', group: G, label: 'Water colour', type: 'color', default: '#0e5a63', uniform: 'u_waterColor',
     doc: 'Albedo of the water body, seen where the surface faces you; at grazing angles Fresnel reflection of the sky takes over.',
   },
-];
+] as const satisfies readonly ParamDef[];

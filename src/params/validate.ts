@@ -1,7 +1,7 @@
 // Checks one incoming value against its schema entry. Used by the store, the URL reader,
 // settings import and the postMessage API, so all of them refuse the same things the same way.
 
-import { PARAM_BY_ID, type ParamDef, type ParamValue, type Vec3Value } from './schema';
+import { PARAM_BY_ID, type ParamDef, type ParamId, type ParamValue, type Vec3Value } from './schema';
 
 export type Checked = { ok: true; value: ParamValue; clamped: boolean } | { ok: false; error: string };
 
@@ -41,9 +41,10 @@ export function checkValue(def: ParamDef, value: unknown): Checked {
 }
 
 export interface CheckedPartial {
-  values: Record<string, ParamValue>;
+  /** The accepted values (checked against their own entry, so each has its parameter's type). */
+  values: Partial<Record<ParamId, ParamValue>>;
   errors: string[];
-  clamped: string[];
+  clamped: ParamId[];
 }
 
 /** Validates a whole partial object; unknown keys are errors, never silently dropped. */
@@ -61,8 +62,8 @@ export function checkPartial(input: unknown): CheckedPartial {
     }
     const c = checkValue(def, value);
     if (c.ok) {
-      out.values[id] = c.value;
-      if (c.clamped) out.clamped.push(id);
+      out.values[def.id] = c.value;
+      if (c.clamped) out.clamped.push(def.id);
     } else out.errors.push(c.error);
   }
   return out;

@@ -1,16 +1,24 @@
 // Defines that follow from other defines: the procedural block is compiled in only when a
 // layer or a pipeline view needs it, and the gradient loop only when the analytic bump does.
-// A layer that is off costs nothing.
+// A layer that is off costs nothing. Which defines are which comes from the schema's fields.
 
+import { PARAMS } from '../params/schema';
 import type { Defines } from './program-cache';
 
-const LAYERS = ['DIRT_LAYER', 'ROUGHNESS_LAYER', 'ALBEDO_LAYER', 'METALLIC_LAYER', 'BUMP_LAYER', 'RELIEF_LAYER'];
+const definesWhere = (pick: (p: (typeof PARAMS)[number]) => boolean | undefined): string[] =>
+  PARAMS.filter((p) => pick(p) && p.define).map((p) => p.define!);
+
+/** Defines of the parameters that switch a layer on (schema field `layer`). */
+export const LAYER_DEFINES: readonly string[] = definesWhere((p) => p.layer);
+
+/** Defines that only matter inside the procedural block (schema field `proceduralOnly`). */
+export const PROCEDURAL_KEYS: ReadonlySet<string> = new Set(definesWhere((p) => p.proceduralOnly));
 
 export function withDerivedDefines(d: Defines): Defines {
   const out = { ...d };
   const debug = Number(out.DEBUG_VIEW ?? 0) > 0;
   const study = Number(out.STUDY ?? 0) > 0;
-  const anyLayer = study || LAYERS.some((k) => out[k] === true);
+  const anyLayer = study || LAYER_DEFINES.some((k) => out[k] === true);
   if (!anyLayer && !debug) {
     // Nothing reads the noise: drop every procedural switch so all such variants share one program.
     for (const k of Object.keys(out)) if (PROCEDURAL_KEYS.has(k)) delete out[k];
@@ -20,9 +28,3 @@ export function withDerivedDefines(d: Defines): Defines {
   if (out.BUMP_LAYER === true && Number(out.BUMP_METHOD ?? 0) === 0) out.NOISE_GRADIENT = true;
   return out;
 }
-
-/** Defines that only matter inside the procedural block. */
-const PROCEDURAL_KEYS = new Set([
-  'NOISE_SPACE', 'NOISE_OCTAVES', 'BAND_LIMIT', 'MARBLE_AXIS', 'DIRT_FRACTAL', 'ROUGHNESS_FRACTAL', 'ALBEDO_FRACTAL', 'METALLIC_FRACTAL',
-  'BUMP_FRACTAL', 'BUMP_THRESHOLD', 'BUMP_INVERT', 'BUMP_METHOD', 'DEBUG_VIEW', 'STUDY', 'WATER_NORMALS',
-]);

@@ -1,7 +1,10 @@
 // Schema values → GLSL uniforms and #defines. Colours are stored as sRGB hex (UI space) and
 // uploaded linear; enums become the index of their option in their #define.
+//
+// Uniform values are converted once per frame (`frameUniforms`) and the ready list is uploaded to
+// each program that draws (`uploadFrameUniforms`), instead of converting per primitive.
 
-import { PARAMS, enumIndex, type ParamDef, type Params, type Vec3Value } from '../params/schema';
+import { PARAMS, enumIndex, type Params, type SchemaParam, type Vec3Value } from '../params/schema';
 import type { Defines, Program } from './program-cache';
 
 export function srgbChannelToLinear(c: number): number {
@@ -17,8 +20,9 @@ export function hexToLinear(hex: string): Vec3Value {
   return hexToSrgb(hex).map(srgbChannelToLinear) as Vec3Value;
 }
 
-const UNIFORM_PARAMS = PARAMS.filter((p): p is ParamDef & { uniform: string } => !!p.uniform);
-const DEFINE_PARAMS = PARAMS.filter((p): p is ParamDef & { define: string } => !!p.define);
+type With<K extends 'uniform' | 'define'> = SchemaParam & Required<Pick<SchemaParam, K>>;
+const UNIFORM_PARAMS = PARAMS.filter((p): p is With<'uniform'> => !!p.uniform);
+const DEFINE_PARAMS = PARAMS.filter((p): p is With<'define'> => !!p.define);
 
 /** The #defines the current parameters select. */
 export function paramDefines(params: Readonly<Params>): Defines {
@@ -32,28 +36,53 @@ export function paramDefines(params: Readonly<Params>): Defines {
   return out;
 }
 
-/** Uploads every schema uniform that the bound program uses. */
-export function uploadParamUniforms(gl: WebGL2RenderingContext, program: Program, params: Readonly<Params>): void {
+/** One schema uniform, its value already in GPU form: linear colours, booleans 0/1, integers. */
+export type FrameUniform =
+  | { name: string; kind: 'int'; value: number }
+  | { name: string; kind: 'float'; value: number }
+  | { name: string; kind: 'vec3'; value: Vec3Value };
+
+/** Every schema uniform's value for this frame; computed once, uploaded to each program. */
+export function frameUniforms(params: Readonly<Params>): readonly FrameUniform[] {
+  const out: FrameUniform[] = [];
   for (const p of UNIFORM_PARAMS) {
-    const loc = program.location(p.uniform);
-    if (!loc) continue;
     const v = params[p.id];
+    const name = p.uniform;
     switch (p.type) {
       case 'number':
-        if (p.integer) gl.uniform1i(loc, v as number);
-        else gl.uniform1f(loc, v as number);
+        out.push(p.integer ? { name, kind: 'int', value: Math.round(v as number) } : { name, kind: 'float', value: v as number });
         break;
       case 'boolean':
-        gl.uniform1i(loc, v ? 1 : 0);
+        out.push({ name, kind: 'int', value: v ? 1 : 0 });
         break;
       case 'color':
-        gl.uniform3fv(loc, hexToLinear(v as string));
+        out.push({ name, kind: 'vec3', value: hexToLinear(v as string) });
         break;
       case 'vec3':
-        gl.uniform3fv(loc, v as Vec3Value);
+        out.push({ name, kind: 'vec3', value: v as Vec3Value });
         break;
       case 'enum':
         break; // enums are defines
     }
   }
+  return out;
+}
+
+/** Uploads the frame's uniform values to the bound program (those it does not use are skipped). */
+export function uploadFrameUniforms(gl: WebGL2RenderingContext, program: Program, values: readonly FrameUniform[]): void {
+  for (const u of values) {
+    const loc = program.location(u.name);
+    if (!loc) continue;
+    if (u.kind === 'int') gl.uniform1i(loc, u.value);
+    else if (u.kind === 'float') gl.uniform1f(loc, u.value);
+    else gl.uniform3fv(loc, u.value);
+  }
+}
+
+/**
+ * Converts and uploads in one go. Kept for the callers that have not yet moved to
+ * frameUniforms once per frame + uploadFrameUniforms per program (renderer.ts, water-pass.ts).
+ */
+export function uploadParamUniforms(gl: WebGL2RenderingContext, program: Program, params: Readonly<Params>): void {
+  uploadFrameUniforms(gl, program, frameUniforms(params));
 }

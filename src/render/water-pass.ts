@@ -12,7 +12,7 @@ export const WATER_VS = 'entry/fullscreen.vert.glsl';
 export const WATER_FS = 'entry/water-height.frag.glsl';
 
 /** The parameters the height map depends on. */
-const WATER_INPUTS = ['waterHeight', 'waterFlow', 'waterSpeed', 'waterNormals', 'frequency', 'amplitude', 'persistence', 'lacunarity', 'octaves'];
+const WATER_INPUTS = ['waterHeight', 'waterFlow', 'waterSpeed', 'waterNormals', 'frequency', 'amplitude', 'persistence', 'lacunarity', 'octaves'] as const;
 
 export interface WaterGrid {
   resolution: number; // quads per side; the map has resolution + 1 texels per side

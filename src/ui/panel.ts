@@ -6,7 +6,7 @@
 // code here.
 
 import GUI, { type Controller } from 'lil-gui';
-import { PARAMS, type ParamDef, type Params } from '../params/schema';
+import { PARAMS, type ParamId, type Params, type SchemaParam } from '../params/schema';
 import type { ParamStore } from '../params/store';
 import { FrameMonitor } from './monitor';
 
@@ -16,7 +16,7 @@ export interface PanelActions {
   exportSettings(): void;
   importSettings(): void;
   resetAll(): void;
-  resetGroup(ids: readonly string[]): void;
+  resetGroup(ids: readonly ParamId[]): void;
 }
 
 export interface PanelOptions {
@@ -159,7 +159,7 @@ export class Panel {
 
   private buildParamFolders(): void {
     const folders = new Map<string, GUI>();
-    const groupIds = new Map<string, string[]>();
+    const groupIds = new Map<string, ParamId[]>();
     for (const def of PARAMS) {
       const ids = groupIds.get(def.group) ?? [];
       ids.push(def.id);
@@ -200,8 +200,9 @@ export class Panel {
     for (const add of resetButtons.values()) add();
   }
 
-  private addControl(folder: GUI, def: ParamDef): void {
-    const set = (value: unknown) => this.store.set({ [def.id]: value });
+  private addControl(folder: GUI, def: SchemaParam): void {
+    // lil-gui hands back untyped values: the store checks them against the schema.
+    const set = (value: unknown) => this.store.setFromInput({ [def.id]: value });
     const ctrls: Controller[] = [];
     switch (def.type) {
       case 'number':
@@ -265,7 +266,7 @@ export class Panel {
   }
 
   /** Reflects store values (changed by URL, API, presets, resets) in the controls. */
-  private sync(params: Readonly<Params>, changed: ReadonlySet<string> | null): void {
+  private sync(params: Readonly<Params>, changed: ReadonlySet<ParamId> | null): void {
     for (const def of PARAMS) {
       if (changed && !changed.has(def.id)) continue;
       const v = params[def.id];
