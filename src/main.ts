@@ -6,7 +6,8 @@
 import { App, type AppState } from './app';
 import { createApi, type PatinaApi } from './api';
 import { ParamStore } from './params/store';
-import { readPageOptions, readUrl } from './params/url';
+import { readUrl } from './params/link';
+import { readPageOptions } from './params/page-options';
 import { NoWebGL2Error } from './gl/context';
 import { Session, type BundledModel } from './session';
 import { Messages, showFatal } from './ui/messages';

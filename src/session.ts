@@ -4,9 +4,11 @@
 
 import type { App } from './app';
 import type { ParamStore } from './params/store';
-import type { Params } from './params/schema';
+import type { ParamId, Params } from './params/schema';
 import { PRESET_BY_ID, presetParams } from './params/presets';
-import { queryString, writeUrl, type CameraPose, type ShareState } from './params/url';
+import { queryString, writeUrl, type ShareState } from './params/link';
+import type { CameraPose } from './params/camera-pose';
+import { EMBED_ONLY_KEYS } from './params/page-keys';
 import type { InputFile } from './gltf/load';
 
 export interface BundledModel {
@@ -16,14 +18,11 @@ export interface BundledModel {
 }
 
 export type SessionEvent =
-  | { type: 'params'; changed: ReadonlySet<string> }
+  | { type: 'params'; changed: ReadonlySet<ParamId> }
   | { type: 'model'; ref: string | null; name: string | null }
   | { type: 'model-error'; message: string }
   | { type: 'preset'; id: string | null }
   | { type: 'camera' };
-
-/** Keys of the page URL that only make sense inside an iframe; dropped from "open the full app". */
-const EMBED_ONLY_KEYS = ['embed', 'controls', 'zoom', 'allowOrigin', 'bg'];
 
 export class Session {
   /** Bundled id or URL of the model on screen; null when it came from local files. */
@@ -83,7 +82,7 @@ export class Session {
   }
 
   /** Restores defaults for the given ids (all when omitted; that also forgets the preset). */
-  reset(ids?: readonly string[]): void {
+  reset(ids?: readonly ParamId[]): void {
     this.store.reset(ids);
     if (!ids) this.setPreset(null);
   }

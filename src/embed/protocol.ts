@@ -12,11 +12,12 @@
 // Reply    Patina → host: { api: "patina", version: 1, id, ok: true, result } | { …, ok: false, error }
 // Event    Patina → host: { api: "patina", version: 1, event: "ready"|"change"|"load"|"error", data }
 
-import { PARAM_BY_ID, type ParamValue } from '../params/schema';
+import { PARAM_BY_ID, type Params } from '../params/schema';
 import { checkPartial } from '../params/validate';
 import { PRESET_BY_ID } from '../params/presets';
-import { checkModelRef, normaliseOrigin, type CameraPose } from '../params/url';
-import { MAX_DISTANCE, MAX_FOV, MIN_DISTANCE, MIN_FOV, PITCH_LIMIT } from '../scene/camera';
+import { checkCameraPose, type CameraPose } from '../params/camera-pose';
+import { normaliseOrigin } from '../params/page-options';
+import { modelRefProblem } from '../model-url';
 
 export const API_NAME = 'patina';
 export const API_VERSION = 1;
@@ -25,7 +26,7 @@ export const MAX_SCREENSHOT_SCALE = 4;
 export type RequestId = string | number;
 
 export type Request =
-  | { id: RequestId; type: 'set'; params: Record<string, ParamValue> }
+  | { id: RequestId; type: 'set'; params: Partial<Params> }
   | { id: RequestId; type: 'get' }
   | { id: RequestId; type: 'preset'; name: string }
   | { id: RequestId; type: 'load'; url: string }
@@ -91,7 +92,7 @@ export function parseRequest(data: unknown): Parsed {
   switch (type as RequestType) {
     case 'set': {
       const problem = checkStrict(data.params);
-      return problem ? fail(problem) : { ok: true, request: { id, type: 'set', params: checkPartial(data.params).values } };
+      return problem ? fail(problem) : { ok: true, request: { id, type: 'set', params: checkPartial(data.params).values as Partial<Params> } };
     }
     case 'get':
       return { ok: true, request: { id, type: 'get' } };
@@ -103,13 +104,13 @@ export function parseRequest(data: unknown): Parsed {
       return { ok: true, request: { id, type: 'preset', name } };
     }
     case 'load': {
-      const problem = checkModelRef(data.url);
+      const problem = modelRefProblem(data.url);
       return problem ? fail(problem) : { ok: true, request: { id, type: 'load', url: data.url as string } };
     }
     case 'camera': {
       if (data.camera === undefined) return { ok: true, request: { id, type: 'camera', camera: null } };
       if (data.camera === 'home') return { ok: true, request: { id, type: 'camera', camera: 'home' } };
-      const c = checkCameraPartial(data.camera);
+      const c = checkCameraPose(data.camera, 'strict', { partial: true });
       return c.ok ? { ok: true, request: { id, type: 'camera', camera: c.camera } } : fail(c.error);
     }
     case 'screenshot': {
@@ -137,33 +138,6 @@ export function checkStrict(params: unknown): string | null {
     else errors.push(`${id} is out of range`);
   }
   return errors.length ? errors.join('; ') : null;
-}
-
-const CAMERA_LIMITS: Record<string, [number, number]> = {
-  yaw: [-1e6, 1e6],
-  pitch: [-PITCH_LIMIT, PITCH_LIMIT],
-  distance: [MIN_DISTANCE, MAX_DISTANCE],
-  fovY: [MIN_FOV, MAX_FOV],
-};
-
-export function checkCameraPartial(input: unknown): { ok: true; camera: Partial<CameraPose> } | { ok: false; error: string } {
-  if (!isPlainObject(input)) return { ok: false, error: 'camera must be an object { yaw?, pitch?, distance?, target?, fovY? } or "home"' };
-  const out: Partial<CameraPose> = {};
-  for (const [k, v] of Object.entries(input)) {
-    if (k === 'target') {
-      if (!Array.isArray(v) || v.length !== 3 || !v.every((x) => finite(x) && Math.abs(x) <= 1000)) {
-        return { ok: false, error: 'camera target must be three numbers between -1000 and 1000' };
-      }
-      out.target = [v[0], v[1], v[2]];
-      continue;
-    }
-    const range = CAMERA_LIMITS[k];
-    if (!range || !Object.prototype.hasOwnProperty.call(CAMERA_LIMITS, k)) return { ok: false, error: `unknown camera key "${k}"` };
-    if (!finite(v)) return { ok: false, error: `camera ${k} must be a finite number` };
-    if (v < range[0] || v > range[1]) return { ok: false, error: `camera ${k} is out of range: it must be between ${range[0]} and ${range[1]}` };
-    (out as Record<string, number>)[k] = v;
-  }
-  return { ok: true, camera: out };
 }
 
 export function reply(id: RequestId | null, result: { ok: true; result: unknown } | { ok: false; error: string }): Reply {

@@ -4,17 +4,15 @@
 import { LIMITS, ModelError } from './asset';
 import type { ModelErrorCode } from './asset';
 import { checkFileSize, formatBytes } from './validate-bytes';
-import { uriScheme } from './uri';
+import { modelRefProblem } from '../model-url';
 
 /**
  * Only relative and http(s) URLs: a ?model= parameter is attacker-controlled, and
  * javascript:, data:, file: or blob: URLs have no business being fetched from it.
  */
 export function checkUrl(file: string, url: string): void {
-  const scheme = uriScheme(url.trim());
-  if (scheme !== null && scheme !== 'http' && scheme !== 'https') {
-    throw new ModelError(file, `cannot be loaded: only http(s) and relative URLs are allowed, not "${scheme}:" URLs`, 'FETCH');
-  }
+  const problem = modelRefProblem(url);
+  if (problem) throw new ModelError(file, `cannot be loaded: ${problem}`, 'FETCH');
 }
 
 export interface FetchOptions {

@@ -4,6 +4,7 @@
 import { ModelError } from './asset';
 import { checkUrl, fetchBytes } from './fetch';
 import type { InputFile, LoadOptions, ModelSource, Progress } from './types';
+import { modelRefProblem } from '../model-url';
 import { basename, dirname, extension, normalisePath, resolveUrl, safeDecode, uriScheme } from './uri';
 
 export interface OpenedSource {
@@ -131,10 +132,8 @@ async function openUrl(url: string, options: LoadOptions, progress: Progress): P
     warnings: [],
     async resolve(uri, what, onBytes) {
       const target = resolveUrl(full, uri);
-      const scheme = uriScheme(target);
-      if (scheme !== null && scheme !== 'http' && scheme !== 'https') {
-        throw new ModelError(name, `${what} refers to "${uri}", which cannot be downloaded (only http(s) and relative URLs are allowed)`, 'MISSING_RESOURCE');
-      }
+      const problem = modelRefProblem(target);
+      if (problem) throw new ModelError(name, `${what} refers to "${uri}", which cannot be downloaded (${problem})`, 'MISSING_RESOURCE');
       return fetchBytes(target, { fetch: doFetch, file: name, what: `${what} "${uri}"`, httpErrorCode: 'MISSING_RESOURCE', onBytes });
     },
   };

@@ -9,7 +9,8 @@
 import { PARAMS, defaults, type Params } from './schema';
 import { checkPartial } from './validate';
 import { PRESET_BY_ID } from './presets';
-import { checkModelRef, clampCamera, type CameraPose } from './url';
+import { checkCameraPose, type CameraPose } from './camera-pose';
+import { modelRefProblem } from '../model-url';
 
 export const SETTINGS_FORMAT = 'patina-settings';
 export const SETTINGS_VERSION = 1;
@@ -36,23 +37,8 @@ export function serializeSettings(s: Settings): string {
 }
 
 const TOP_KEYS = new Set(['format', 'version', 'params', 'model', 'camera', 'preset']);
-const CAMERA_KEYS = new Set(['yaw', 'pitch', 'distance', 'target', 'fovY']);
-
 const isPlainObject = (v: unknown): v is Record<string, unknown> =>
   typeof v === 'object' && v !== null && !Array.isArray(v);
-
-const finite = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
-
-/** Checks a camera object strictly (keys, types); ranges are clamped by the caller. */
-export function checkCameraObject(input: unknown): { ok: true; camera: CameraPose } | { ok: false; error: string } {
-  if (!isPlainObject(input)) return { ok: false, error: 'camera must be an object { yaw, pitch, distance, target: [x, y, z] }' };
-  for (const k of Object.keys(input)) if (!CAMERA_KEYS.has(k)) return { ok: false, error: `unknown camera key "${k}"` };
-  const { yaw, pitch, distance, target, fovY } = input;
-  if (!finite(yaw) || !finite(pitch) || !finite(distance)) return { ok: false, error: 'camera yaw, pitch and distance must be finite numbers' };
-  if (!Array.isArray(target) || target.length !== 3 || !target.every(finite)) return { ok: false, error: 'camera target must be three finite numbers' };
-  if (fovY !== undefined && !finite(fovY)) return { ok: false, error: 'camera fovY must be a finite number' };
-  return { ok: true, camera: { yaw, pitch, distance, target: [target[0], target[1], target[2]], ...(fovY !== undefined ? { fovY } : {}) } };
-}
 
 export function parseSettings(text: string): ParsedSettings {
   if (text.length > MAX_SETTINGS_BYTES) return { ok: false, errors: [`the file is larger than ${MAX_SETTINGS_BYTES / 1024} KB; a settings file is a few KB`] };
@@ -75,21 +61,19 @@ export function parseSettings(text: string): ParsedSettings {
 
   let model: string | null = null;
   if (data.model !== undefined && data.model !== null) {
-    const problem = checkModelRef(data.model);
+    const problem = modelRefProblem(data.model);
     if (problem) errors.push(problem);
     else model = data.model as string;
   }
 
   let camera: CameraPose | null = null;
-  const clamped = [...checked.clamped];
+  const clamped: string[] = [...checked.clamped];
   if (data.camera !== undefined && data.camera !== null) {
-    const c = checkCameraObject(data.camera);
+    const c = checkCameraPose(data.camera, 'clamp');
     if (!c.ok) errors.push(c.error);
     else {
-      camera = clampCamera(c.camera);
-      const moved = camera.pitch !== c.camera.pitch || camera.distance !== c.camera.distance || camera.fovY !== c.camera.fovY
-        || camera.target.some((x, i) => x !== c.camera.target[i]);
-      if (moved) clamped.push('camera');
+      camera = c.camera;
+      if (c.clamped.length) clamped.push('camera');
     }
   }
 
@@ -100,5 +84,5 @@ export function parseSettings(text: string): ParsedSettings {
   }
 
   if (errors.length) return { ok: false, errors };
-  return { ok: true, settings: { params: { ...defaults(), ...checked.values }, model, camera, preset }, clamped };
+  return { ok: true, settings: { params: { ...defaults(), ...(checked.values as Partial<Params>) }, model, camera, preset }, clamped };
 }

@@ -36,6 +36,10 @@ export const MIN_DISTANCE = 0.3;
 export const MAX_DISTANCE = 20;
 export const MIN_FOV = 1;
 export const MAX_FOV = 179;
+/** |target| per axis for a pose from outside (links, files, messages): far beyond any framing. */
+export const TARGET_LIMIT = 1000;
+/** |yaw| a message may send (it is wrapped anyway; this only refuses nonsense like 1e300). */
+export const YAW_LIMIT = 1e6;
 /** Fixed clip planes (benchmark contract). */
 export const NEAR = 0.1;
 export const FAR = 100;

@@ -1,9 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { loadShaderSources } from '../shader-sources';
-import { PARAMS, defaults } from '../../src/params/schema';
-import { PRESETS, presetParams } from '../../src/params/presets';
-import { checkPartial } from '../../src/params/validate';
-import { resolveIncludes } from '../../src/render/include';
+import { loadShaderSources } from '../../shader-sources';
+import { LAYER_PARAMS, PARAMS, PARAM_BY_ID, WATER_PASS_PARAMS, defaults, isParamId, num, type EnumParam } from '../../../src/params/schema';
+import { resolveIncludes } from '../../../src/render/include';
 
 const sources = loadShaderSources();
 const entries = Object.keys(sources).filter((f) => f.startsWith('entry/'));
@@ -58,47 +56,43 @@ describe('schema', () => {
       expect(p.doc.length, p.id).toBeGreaterThan(15);
     }
   });
-
-  it('every default passes its own validation unchanged', () => {
-    const checked = checkPartial(defaults());
-    expect(checked.errors).toEqual([]);
-    expect(checked.clamped).toEqual([]);
-  });
-
-  it('validation refuses unknown ids and wrong types, and clamps out-of-range numbers', () => {
-    const c = checkPartial({ nope: 1, roughness: 'high', metallic: 7, albedo: 'red', octaves: 3.6 });
-    expect(c.errors.join('\n')).toMatch(/unknown parameter "nope"/);
-    expect(c.errors.join('\n')).toMatch(/roughness must be a finite number/);
-    expect(c.errors.join('\n')).toMatch(/albedo must be a colour/);
-    expect(c.values.metallic).toBe(1);
-    expect(c.values.octaves).toBe(4);
-    expect(c.clamped).toContain('metallic');
-  });
 });
 
-describe('presets', () => {
-  it('every preset is valid against the schema, nothing clamped', () => {
-    for (const p of PRESETS) {
-      const c = checkPartial(p.params);
-      expect(c.errors, p.id).toEqual([]);
-      expect(c.clamped, p.id).toEqual([]);
+describe('schema fields and the lists derived from them', () => {
+  it('the layer switches are the lists animation.ts and procedural-defines.ts kept by hand', () => {
+    expect(LAYER_PARAMS).toEqual(['dirtOn', 'roughnessNoiseOn', 'albedoNoiseOn', 'metallicNoiseOn', 'bumpOn', 'reliefOn']);
+    for (const id of LAYER_PARAMS) expect(PARAM_BY_ID.get(id)?.type, id).toBe('boolean');
+  });
+
+  it('the water pass reads what water-pass.ts listed by hand', () => {
+    expect([...WATER_PASS_PARAMS].sort()).toEqual(
+      ['waterHeight', 'waterFlow', 'waterSpeed', 'waterNormals', 'frequency', 'amplitude', 'persistence', 'lacunarity', 'octaves'].sort(),
+    );
+  });
+
+  it('only define parameters are marked procedural-only', () => {
+    for (const p of PARAMS) if (p.proceduralOnly) expect(p.define, p.id).toBeTruthy();
+  });
+
+  it('the five fractal enums share one option list and the FRACTAL constants', () => {
+    const fractals = ['dirtFractal', 'roughnessFractal', 'albedoFractal', 'metallicFractal', 'bumpFractal'].map((id) => PARAM_BY_ID.get(id) as EnumParam);
+    for (const f of fractals) {
+      expect(f.defineConstants, f.id).toBe('FRACTAL');
+      expect(f.options, f.id).toEqual(fractals[0].options);
     }
+    expect(PARAMS.filter((p) => p.type === 'enum' && p.defineConstants).map((p) => p.id).sort()).toEqual(fractals.map((f) => f.id).sort());
   });
 
-  it('every thesis figure of chapter 3 has its presets', () => {
-    const ids = new Set(PRESETS.map((p) => p.id));
-    const expected = [
-      'fig13-light-dirt', 'fig13-heavy-dirt', 'fig14-light-dirt', 'fig14-heavy-dirt', 'fig15a-roughness', 'fig15b-albedo',
-      ...'abcde'.split('').map((l) => `fig17${l}`), ...'abcdef'.split('').map((l) => `fig18${l}`),
-      ...'abcde'.split('').map((l) => `fig19${l}`), 'fig20a', 'fig20b', 'fig20c', 'fig21-rusty-staircase',
-    ];
-    for (const id of expected) expect(ids.has(id), id).toBe(true);
+  it('ids from outside are checked at run time', () => {
+    expect(isParamId('roughness')).toBe(true);
+    expect(isParamId('roughnes')).toBe(false);
+    expect(isParamId('__proto__')).toBe(false);
   });
 
-  it('threshold sweeps follow the thesis: none, then decreasing thresholds', () => {
-    const fig18 = PRESETS.filter((p) => /^fig18/.test(p.id)).map((p) => presetParams(p));
-    expect(fig18[0].bumpThresholdOn).toBe(false);
-    expect(fig18.slice(1).map((p) => p.bumpThreshold)).toEqual([0.3, 0.2, 0.1, 0.05, 0.01]);
-    expect(fig18.every((p) => p.bumpFractal === 'fbm' && p.bumpOn === true)).toBe(true);
+  it('the four lights are generated with literal ids', () => {
+    for (const n of [1, 2, 3, 4]) {
+      for (const part of ['On', 'Position', 'Color', 'Intensity']) expect(isParamId(`light${n}${part}`), `light${n}${part}`).toBe(true);
+    }
+    expect(num(defaults(), 'light3Intensity')).toBe(300);
   });
 });

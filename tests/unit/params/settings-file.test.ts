@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { PARAMS, defaults } from '../../src/params/schema';
-import { PRESETS } from '../../src/params/presets';
-import { MAX_SETTINGS_BYTES, SETTINGS_FORMAT, parseSettings, serializeSettings } from '../../src/params/settings-file';
+import { PARAMS, defaults } from '../../../src/params/schema';
+import { PRESETS } from '../../../src/params/presets';
+import { MAX_SETTINGS_BYTES, SETTINGS_FORMAT, parseSettings, serializeSettings } from '../../../src/params/settings-file';
+import { setValue } from '../helpers/params';
 
 const num = PARAMS.find((p) => p.type === 'number')!;
 const color = PARAMS.find((p) => p.type === 'color')!;
@@ -11,8 +12,8 @@ const file = (over: Record<string, unknown> = {}, params: Record<string, unknown
 describe('settings file', () => {
   it('round-trips every parameter, the model, the camera and the preset', () => {
     const params = defaults();
-    if (num.type === 'number') params[num.id] = num.min;
-    params[color.id] = '#abcdef';
+    if (num.type === 'number') setValue(params, num.id, num.min);
+    setValue(params, color.id, '#abcdef');
     const settings = { params, model: 'models/vase.glb', camera: { yaw: 10, pitch: -20, distance: 4, target: [0.1, 0.2, 0.3] as [number, number, number], fovY: 45 }, preset: PRESETS[0].id };
     const text = serializeSettings(settings);
     expect(JSON.parse(text).params).toHaveProperty(PARAMS[PARAMS.length - 1].id);
@@ -35,6 +36,15 @@ describe('settings file', () => {
     expect(r.clamped).toEqual([num.id, 'camera']);
   });
 
+  it('a camera within range is not reported as clamped; a far target is clamped to the camera limit', () => {
+    const inRange = parseSettings(file({ camera: { yaw: 400, pitch: 10, distance: 3, target: [0, 0, 0] } }));
+    expect(inRange.ok && inRange.clamped).toEqual([]);
+    expect(inRange.ok && inRange.settings.camera?.yaw).toBe(40);
+    const far = parseSettings(file({ camera: { yaw: 0, pitch: 0, distance: 3, target: [0, 5000, 0] } }));
+    expect(far.ok && far.settings.camera?.target).toEqual([0, 1000, 0]);
+    expect(far.ok && far.clamped).toEqual(['camera']);
+  });
+
   const hostile: [string, string][] = [
     ['not JSON', '{"format": "patina-settings", '],
     ['an array', '[1,2,3]'],
@@ -54,6 +64,8 @@ describe('settings file', () => {
     ['a model that is not a string', file({ model: { url: 'x' } })],
     ['a camera with strings', file({ camera: { yaw: '1', pitch: 0, distance: 3, target: [0, 0, 0] } })],
     ['a camera with extra keys', file({ camera: { yaw: 1, pitch: 0, distance: 3, target: [0, 0, 0], eval: 'x' } })],
+    ['a camera without a target', file({ camera: { yaw: 1, pitch: 0, distance: 3 } })],
+    ['a camera with an infinite target', file({ camera: { yaw: 1, pitch: 0, distance: 3, target: [0, 0, 1e309] } })],
     ['an unknown preset', file({ preset: 'nope' })],
     ['a huge file', `${file()}${' '.repeat(MAX_SETTINGS_BYTES)}`],
   ];

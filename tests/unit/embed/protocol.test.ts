@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { PARAMS } from '../../src/params/schema';
-import { PRESETS } from '../../src/params/presets';
-import { OriginPolicy, checkStrict, parseRequest } from '../../src/embed/protocol';
+import { PARAMS } from '../../../src/params/schema';
+import { PRESETS } from '../../../src/params/presets';
+import { OriginPolicy, checkStrict, parseRequest } from '../../../src/embed/protocol';
 
 const req = (o: Record<string, unknown>) => ({ api: 'patina', version: 1, id: 'r1', ...o });
 const num = PARAMS.find((p) => p.type === 'number' && !p.integer)!;
@@ -49,6 +49,9 @@ describe('postMessage protocol', () => {
     ['a camera out of range', req({ type: 'camera', camera: { pitch: 120 } }), /out of range/],
     ['a camera unknown key', req({ type: 'camera', camera: { zoom: 2 } }), /unknown camera key/],
     ['a camera bad target', req({ type: 'camera', camera: { target: [0, 0] } }), /target/],
+    ['a camera target far away (no clamping)', req({ type: 'camera', camera: { target: [0, 0, 2000] } }), /between -1000 and 1000/],
+    ['a camera yaw that is nonsense', req({ type: 'camera', camera: { yaw: 1e300 } }), /out of range/],
+    ['a file: URL', req({ type: 'load', url: 'file:///etc/passwd' }), /http/],
   ];
   for (const [what, msg, error] of bad) {
     it(`refuses ${what}`, () => {
