@@ -92,7 +92,7 @@ export function parseRequest(data: unknown): Parsed {
   switch (type as RequestType) {
     case 'set': {
       const problem = checkStrict(data.params);
-      return problem ? fail(problem) : { ok: true, request: { id, type: 'set', params: checkPartial(data.params).values as Partial<Params> } };
+      return problem ? fail(problem) : { ok: true, request: { id, type: 'set', params: checkPartial(data.params).values } };
     }
     case 'get':
       return { ok: true, request: { id, type: 'get' } };

@@ -28,7 +28,7 @@ function thresholdSweep(
   looksLike: string,
   extra: Partial<Params> = {},
 ): Preset[] {
-  return thresholds.map((t, i) => {
+  return thresholds.map((t, i): Preset => {
     const letter = String.fromCharCode(97 + i);
     return {
       id: `fig${figure}${letter}`,
@@ -93,7 +93,7 @@ export const PRESETS: readonly Preset[] = [
     model: 'vase',
     params: { study: 'marble', materialOverride: true, metallic: 0, roughness: 0.18, frequency: 2, octaves: 6, marbleFrequency: 18, marbleDistortion: 5, marbleSharpness: 10, marbleAxis: 'x' },
   },
-  ...[3, 4, 5, 6].map((octaves) => ({
+  ...[3, 4, 5, 6].map((octaves): Preset => ({
     id: `water-${octaves}-octaves`,
     label: `Water, ${octaves} octaves`,
     group: 'Figures 4–8 — nature studies',
@@ -110,7 +110,7 @@ export const PRESETS: readonly Preset[] = [
       frequency: 3,
       amplitude: 0.5,
       waterResolution: '256',
-    } as Partial<Params>,
+    },
   })),
   // Figures 11–12: Phong vs PBR.
   {
@@ -184,7 +184,7 @@ export const PRESETS: readonly Preset[] = [
   ...thresholdSweep(18, 'fbm', [null, 0.3, 0.2, 0.1, 0.05, 0.01], 'corrosion'),
   ...thresholdSweep(19, 'marble', [null, 0.3, 0.2, 0.1, 0.05], 'cracks'),
   // Figure 20: metal teapot, bump plus roughness noise.
-  ...(['fbm', 'turbulence', 'marble'] as const).map((f, i) => ({
+  ...(['fbm', 'turbulence', 'marble'] as const).map((f, i): Preset => ({
     id: `fig20${'abc'[i]}`,
     label: `20${'abc'[i]}: teapot, ${f}`,
     group: 'Figure 20 — metal teapot, bump + worn roughness',
@@ -283,5 +283,5 @@ export const PRESET_BY_ID: ReadonlyMap<string, Preset> = new Map(PRESETS.map((p)
 
 /** Every parameter of a preset: the defaults overlaid with its own values. */
 export function presetParams(preset: Preset): Params {
-  return { ...defaults(), ...(preset.params as Params) };
+  return { ...defaults(), ...preset.params };
 }

@@ -84,5 +84,5 @@ export function parseSettings(text: string): ParsedSettings {
   }
 
   if (errors.length) return { ok: false, errors };
-  return { ok: true, settings: { params: { ...defaults(), ...(checked.values as Partial<Params>) }, model, camera, preset }, clamped };
+  return { ok: true, settings: { params: { ...defaults(), ...checked.values }, model, camera, preset }, clamped };
 }

@@ -1,7 +1,7 @@
 // Checks one incoming value against its schema entry. Used by the store, the URL reader,
 // settings import and the postMessage API, so all of them refuse the same things the same way.
 
-import { PARAM_BY_ID, type ParamDef, type ParamId, type ParamValue, type Vec3Value } from './schema';
+import { PARAM_BY_ID, type ParamDef, type ParamId, type ParamValue, type ParamValues, type Params, type Vec3Value } from './schema';
 
 export type Checked = { ok: true; value: ParamValue; clamped: boolean } | { ok: false; error: string };
 
@@ -41,15 +41,16 @@ export function checkValue(def: ParamDef, value: unknown): Checked {
 }
 
 export interface CheckedPartial {
-  /** The accepted values (checked against their own entry, so each has its parameter's type). */
-  values: Partial<Record<ParamId, ParamValue>>;
+  /** The accepted values (each checked against its own entry, so it has its parameter's type). */
+  values: Partial<Params>;
   errors: string[];
   clamped: ParamId[];
 }
 
 /** Validates a whole partial object; unknown keys are errors, never silently dropped. */
 export function checkPartial(input: unknown): CheckedPartial {
-  const out: CheckedPartial = { values: {}, errors: [], clamped: [] };
+  const values: Partial<ParamValues> = {};
+  const out: CheckedPartial = { values: values as Partial<Params>, errors: [], clamped: [] };
   if (typeof input !== 'object' || input === null || Array.isArray(input)) {
     out.errors.push('parameters must be an object of { id: value }');
     return out;
@@ -62,7 +63,7 @@ export function checkPartial(input: unknown): CheckedPartial {
     }
     const c = checkValue(def, value);
     if (c.ok) {
-      out.values[def.id] = c.value;
+      values[def.id] = c.value;
       if (c.clamped) out.clamped.push(def.id);
     } else out.errors.push(c.error);
   }

@@ -33,3 +33,10 @@ export function typeChecks(params: Params, store: ParamStore): unknown[] {
   const water: 'none' | 'clouds' | 'sun' | 'marble' | 'water' = params.study;
   return [id, badId, badLight, foo, n, notNumber, preset, water, str(params, 'background')];
 }
+
+// Presets made by a helper (map over a list) are checked as presets too: no cast hides a typo.
+export const sweep: Preset[] = [1, 2].map((octaves): Preset => ({
+  id: `w${octaves}`, label: 'x', group: 'x', doc: 'x',
+  // @ts-expect-error: "octave" is not a parameter
+  params: { octave: octaves },
+}));
