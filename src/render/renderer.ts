@@ -9,7 +9,7 @@ import { str, type Params } from '../params/schema';
 import { ShaderError } from '../gl/program';
 import { ProgramCache, Program, type Defines } from './program-cache';
 import type { GpuMaterial, GpuModel, GpuPrimitive, GpuTexture } from './gpu-model';
-import { hexToSrgb, paramDefines, uploadParamUniforms } from './uniforms';
+import { frameUniforms, hexToSrgb, paramDefines, uploadFrameUniforms, type FrameUniform } from './uniforms';
 import { SHADER_SOURCES } from './shader-sources';
 import { withDerivedDefines } from './procedural-defines';
 import { variantKey } from './include';
@@ -63,6 +63,8 @@ export interface RendererOptions {
 interface FrameInputs {
   params: Readonly<Params>;
   defines: Defines;
+  /** The schema's uniform values, converted once. */
+  uniforms: readonly FrameUniform[];
   /** Key of `defines`: a primitive's program is looked up again only when it changes. */
   definesKey: string;
   time: number;
@@ -116,7 +118,8 @@ export class Renderer {
     const b = model?.asset.bounds;
     // A model collapsed to a point was only centred, not scaled (gltf/normalise.ts).
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
-    return { params, defines, definesKey: variantKey('', '', defines), time, scene, bounds, uploaded: new Set(), shaderError: null };
+    const uniforms = frameUniforms(params);
+    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, bounds, uploaded: new Set(), shaderError: null };
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
@@ -134,15 +137,10 @@ export class Renderer {
     else gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.depthMask(true);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    let model = frame.model;
-    let sceneError: string | null = null;
-    if (frame.scene) {
-      const prepared = frame.scene.prepare(params, frame.time);
-      model = prepared.model;
-      sceneError = prepared.error?.message ?? null;
-    }
+    const prepared = frame.scene?.prepare(params, frame.time);
+    const model = prepared ? prepared.model : frame.model;
     const inputs = this.frameInputs(params, frame.time, frame.scene, model);
-    inputs.shaderError = sceneError;
+    inputs.shaderError = prepared?.error?.message ?? null;
     const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
     if (!model) return stats;
 
@@ -212,7 +210,7 @@ export class Renderer {
     gl.uniform3fv(program.location('u_modelOrigin'), inputs.bounds.center);
     gl.uniform1f(program.location('u_modelRadius'), inputs.bounds.radius);
     inputs.scene?.bind(program);
-    uploadParamUniforms(gl, program, inputs.params);
+    uploadFrameUniforms(gl, program, inputs.uniforms);
   }
 
   private draw(prim: GpuPrimitive, inputs: FrameInputs, stats: FrameStats): void {

@@ -78,11 +78,3 @@ export function uploadFrameUniforms(gl: WebGL2RenderingContext, program: Program
     else gl.uniform3fv(loc, u.value);
   }
 }
-
-/**
- * Converts and uploads in one go. Kept for the callers that have not yet moved to
- * frameUniforms once per frame + uploadFrameUniforms per program (renderer.ts, water-pass.ts).
- */
-export function uploadParamUniforms(gl: WebGL2RenderingContext, program: Program, params: Readonly<Params>): void {
-  uploadFrameUniforms(gl, program, frameUniforms(params));
-}

@@ -4,15 +4,12 @@
 // for the 512² grid with the noise in the vertex shader, against a fraction of that here).
 
 import { ShaderError } from '../gl/program';
-import type { Params } from '../params/schema';
-import { paramDefines, uploadParamUniforms } from './uniforms';
+import { WATER_PASS_PARAMS, type Params } from '../params/schema';
+import { frameUniforms, paramDefines, uploadFrameUniforms } from './uniforms';
 import type { ProgramCache } from './program-cache';
 
 export const WATER_VS = 'entry/fullscreen.vert.glsl';
 export const WATER_FS = 'entry/water-height.frag.glsl';
-
-/** The parameters the height map depends on. */
-const WATER_INPUTS = ['waterHeight', 'waterFlow', 'waterSpeed', 'waterNormals', 'frequency', 'amplitude', 'persistence', 'lacunarity', 'octaves'] as const;
 
 export interface WaterGrid {
   resolution: number; // quads per side; the map has resolution + 1 texels per side
@@ -45,7 +42,7 @@ export class WaterPass {
     const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
     this.ensureTarget(grid.resolution + 1);
     gl.bindFramebuffer(gl.FRAMEBUFFER, previous);
-    const key = [time, grid.resolution, ...WATER_INPUTS.map((id) => String(params[id]))].join('|');
+    const key = [time, grid.resolution, ...WATER_PASS_PARAMS.map((id) => String(params[id]))].join('|');
     if (key === this.key) return this.texture!;
     this.key = key;
 
@@ -55,7 +52,7 @@ export class WaterPass {
     gl.disable(gl.DEPTH_TEST);
     gl.disable(gl.BLEND);
     gl.useProgram(program.handle);
-    uploadParamUniforms(gl, program, params);
+    uploadFrameUniforms(gl, program, frameUniforms(params)); // only when the map is recomputed
     gl.uniform1f(program.location('u_time'), time);
     gl.uniform1f(program.location('u_gridSpacing'), grid.spacing);
     gl.uniform1f(program.location('u_gridHalfSize'), grid.halfSize);
