@@ -1,14 +1,23 @@
 /**
- * src/math/noise.ts — CPU mirror of the GLSL noise chunks in src/shaders/noise/
- * (common.glsl, perlin.glsl, simplex.glsl, fractal.glsl). No DOM, no GL.
+ * src/math/noise.ts — CPU mirror of the GLSL noise chunks: src/shaders/noise/ (common.glsl,
+ * perlin.glsl, fractal.glsl, field.glsl: what the app ships) and tests/glsl/noise/ (simplex.glsl,
+ * fractal-variants.glsl: test-only). No DOM, no GL; imported by tests only.
  *
  * Same functions, same names, same operation order as the GLSL:
  *   cnoise / cnoiseGrad    classic 3D Perlin noise of Stefan Gustavson (glsl-noise classic/3d.glsl,
- *                          2011-10-11) and its analytic gradient
+ *                          2011-10-11) and its analytic gradient, on a lattice shifted by an
+ *                          integer vector (the seed; no shift = glsl-noise)
+ *   seedLattice            the seed's lattice: whole-cell shift + sub-cell phase (field.glsl noiseSeedLattice)
  *   snoise / snoiseGrad    3D simplex noise of Ian McEwan, Ashima Arts (glsl-noise simplex/3d.glsl)
- *   fbm, turbulence, marble (+ Grad, BL, GradBL variants)  octave sums over cnoise / cnoiseGrad
+ *   octaveSums / octaveSumsGrad  the two octave loops (fBm and turbulence together)
+ *   fbm, turbulence, marble (+ Grad, BL, GradBL variants)  built on those two loops
  *   octaveWeight           the band-limiting weight 1 − smoothstep(0.25, 0.5, frequency · footprint)
  * Gradient results are `[value, d/dx, d/dy, d/dz]`, like the GLSL vec4(value, gradient).
+ *
+ * Seed (FractalOptions.seed): moves the lattice of every octave, never the position: whole cells
+ * inside the hash (exact: integers) and a sub-cell phase added to f·p (one float32 rounding of a
+ * number below |f·p| + 1, mirrored with Math.fround), so the cell fraction keeps its bits at any
+ * seed and frequency; seed 0 is glsl-noise's lattice. Reasons: src/shaders/noise/field.glsl.
  *
  * Precision. Float64, agreeing with the GPU's float32 to ~1e-5. Everything that depends on the
  * position (cell offsets, dot products, fade, interpolation, octave sums) is computed in float64;
@@ -25,7 +34,8 @@
  * (relative, also on its gradient), the accuracy of the GPU's sin/cos; high octaves
  * (|f·p| ≳ 100) ≈ 5e-4 relative on gradients. Value parts of the Grad functions equal the
  * value-only functions exactly, on the CPU and (same GLSL operations) on the GPU.
- * Tests: tests/unit/noise.test.ts (against a float32 emulation of the glsl-noise source).
+ * Tests: tests/unit/math/noise.test.ts (against a float32 emulation of the glsl-noise source),
+ * tests/e2e/noise-parity.spec.ts (against the GPU).
  *
  * Band-limiting (the *BL variants): octave i (frequency f_i) is weighted by
  * octaveWeight(f_i, footprint) = 1 − smoothstep(0.25, 0.5, f_i · footprint), footprint = the
@@ -38,7 +48,7 @@
  * Credit: noise algorithms © 2011 Stefan Gustavson and Ashima Arts, MIT licence
  * (node_modules/glsl-noise/LICENSE); S. Gustavson, I. McEwan, "Efficient computational noise
  * in GLSL", JGT 16(2), 2012. Thesis parameters: /work/shared/reference/THESIS.md (Figure 3).
- * Mirror of src/shaders/noise/*.glsl — change both together.
+ * Mirror of src/shaders/noise/*.glsl and tests/glsl/noise/*.glsl — change both together.
  */
 
 /** `[value, d/dx, d/dy, d/dz]`, the GLSL vec4(value, gradient). */
@@ -57,6 +67,8 @@ export interface FractalOptions {
   readonly lacunarity: number;
   /** number of octaves, truncated to an integer, at most MAX_OCTAVES; ≤ 0 gives 0 */
   readonly octaves: number;
+  /** integer noise seed ≥ 0 (negative counts as 0): picks the lattice shift; 0 or absent = glsl-noise's lattice */
+  readonly seed?: number;
 }
 
 /** Marble veins: |sin(k · dot(axis, p) + s · fbm(p))|. */
@@ -209,18 +221,21 @@ function trilinear(v: ArrayLike<number>, o: number, s: number, ux: number, uy: n
   return mix(mix(z00, z01, uy), mix(z10, z11, uy), ux);
 }
 
-/** cnoise; with `out`, also its gradient (cnoiseGrad). Returns the value. */
-function perlin(x: number, y: number, z: number, out: NoiseGrad | null): number {
+/** cnoise on the lattice shifted by `shift`; with `out`, also its gradient (cnoiseGrad). Returns the value. */
+function perlin(x: number, y: number, z: number, out: NoiseGrad | null, shift: Vec3Tuple): number {
   const fx = Math.floor(x);
   const fy = Math.floor(y);
   const fz = Math.floor(z);
-  const X0 = mod289(fx);
-  const Y0 = mod289(fy);
-  const Z0 = mod289(fz);
-  const X1 = mod289(fx + 1);
-  const Y1 = mod289(fy + 1);
-  const Z1 = mod289(fz + 1);
-  const x0 = x - fx; // Pf0 = fract(P)
+  const sx = fx + shift[0]; // Pi0 = floor(P) + shift (integers: exact)
+  const sy = fy + shift[1];
+  const sz = fz + shift[2];
+  const X0 = mod289(sx);
+  const Y0 = mod289(sy);
+  const Z0 = mod289(sz);
+  const X1 = mod289(sx + 1);
+  const Y1 = mod289(sy + 1);
+  const Z1 = mod289(sz + 1);
+  const x0 = x - fx; // Pf0 = fract(P), untouched by the shift
   const y0 = y - fy;
   const z0 = z - fz;
   const x1 = x0 - 1; // Pf1 = Pf0 - 1
@@ -265,16 +280,48 @@ function perlin(x: number, y: number, z: number, out: NoiseGrad | null): number 
   return CNOISE_SCALE * nxyz;
 }
 
-/** Classic 3D Perlin noise (glsl-noise classic/3d.glsl): roughly [−1, 1], 0 at integer points. */
-export function cnoise(x: number, y: number, z: number): number {
-  return perlin(x, y, z, null);
+/** The unshifted lattice: glsl-noise's cnoise. */
+export const NO_SHIFT: Vec3Tuple = Object.freeze([0, 0, 0] as const);
+
+/**
+ * Classic 3D Perlin noise (glsl-noise classic/3d.glsl): roughly [−1, 1], 0 at integer points.
+ * `shift` (integers) moves the lattice: cnoise(p, k) = cnoise(p + k), computed without touching p.
+ */
+export function cnoise(x: number, y: number, z: number, shift: Vec3Tuple = NO_SHIFT): number {
+  return perlin(x, y, z, null, shift);
 }
 
 /** [cnoise, ∂/∂x, ∂/∂y, ∂/∂z] (perlin.glsl cnoiseGrad). */
-export function cnoiseGrad(x: number, y: number, z: number): NoiseGrad {
+export function cnoiseGrad(x: number, y: number, z: number, shift: Vec3Tuple = NO_SHIFT): NoiseGrad {
   const out: NoiseGrad = [0, 0, 0, 0];
-  perlin(x, y, z, out);
+  perlin(x, y, z, out, shift);
   return out;
+}
+
+/** fractal.glsl NoiseLattice: whole cells `shift` (inside the hash) and a sub-cell `phase` added to each octave's f·p. */
+export interface NoiseLattice {
+  /** integers */
+  readonly shift: Vec3Tuple;
+  /** in [0, 1) */
+  readonly phase: Vec3Tuple;
+}
+
+/** fractal.glsl GLSL_NOISE_LATTICE: glsl-noise's own lattice (seed 0). */
+export const GLSL_NOISE_LATTICE: NoiseLattice = Object.freeze({ shift: NO_SHIFT, phase: NO_SHIFT });
+
+/**
+ * The lattice of a seed (field.glsl noiseSeedLattice), with s = max(seed, 0) truncated and q = ⌊s / 289⌋:
+ * shift = (97 s, 151 s + 89 q, 233 s + 131 q) mod 289, phase = (1024 + (1597 s, 2207 s, 3571 s) mod 2048) / 4096
+ * (in [1/4, 3/4)); seed 0 gives GLSL_NOISE_LATTICE. The shift is injective for seeds below 289².
+ */
+export function seedLattice(seed: number): NoiseLattice {
+  const s = Math.max(Math.trunc(seed), 0);
+  if (s === 0) return GLSL_NOISE_LATTICE;
+  const q = Math.trunc(s / 289);
+  return {
+    shift: [(97 * s) % 289, (151 * s + 89 * q) % 289, (233 * s + 131 * q) % 289],
+    phase: [(1024 + ((1597 * s) % 2048)) / 4096, (1024 + ((2207 * s) % 2048)) / 4096, (1024 + ((3571 * s) % 2048)) / 4096],
+  };
 }
 
 // ---- simplex.glsl ------------------------------------------------------------------------------
@@ -386,88 +433,81 @@ export function octaveWeight(frequency: number, footprint: number): number {
 }
 
 const octaveCount = (octaves: number): number => Math.min(Math.trunc(octaves), MAX_OCTAVES);
-const NG: NoiseGrad = [0, 0, 0, 0]; // scratch for cnoiseGrad inside the loops
+const NG: NoiseGrad = [0, 0, 0, 0]; // scratch for cnoiseGrad inside the loop
+/**
+ * An octave's cell coordinate f·p + phase. The GPU rounds the sum to float32; so does the mirror,
+ * except with phase 0, which adds nothing (seed 0 stays the plain float64 f·p).
+ */
+const cell = (fp: number, phase: number): number => (phase === 0 ? fp : f32(fp + phase));
 
-/** Σ w_i a_i n_i (w_i = 1 unless band-limited) */
-function fbmSum(x: number, y: number, z: number, o: FractalOptions, footprint: number | null): number {
-  const octaves = octaveCount(o.octaves);
-  let sum = 0;
-  let f = o.frequency;
-  let a = o.amplitude;
-  for (let i = 0; i < MAX_OCTAVES; i++) {
-    if (i >= octaves) break;
-    if (footprint === null) {
-      sum += a * perlin(f * x, f * y, f * z, null);
-    } else {
-      const w = octaveWeight(f, footprint);
-      if (w > 0) sum += a * w * perlin(f * x, f * y, f * z, null);
-    }
-    f *= o.lacunarity;
-    a *= o.persistence;
-  }
-  return sum;
+/** fBm and turbulence with their gradients (fractal.glsl OctaveSums). */
+export interface OctaveSums {
+  readonly fbm: NoiseGrad;
+  readonly turbulence: NoiseGrad;
 }
 
-function turbulenceSum(x: number, y: number, z: number, o: FractalOptions, footprint: number | null): number {
+/**
+ * fractal.glsl octaveSums: [fbm, turbulence] = [Σ w_i a_i n_i, Σ w_i a_i |n_i|],
+ * n_i = cnoise(f_i p + phase, shift) on the lattice seedLattice(o.seed), w_i = octaveWeight(f_i, footprint) (1 when footprint ≤ 0).
+ */
+export function octaveSums(x: number, y: number, z: number, o: FractalOptions, footprint = 0): [fbm: number, turbulence: number] {
   const octaves = octaveCount(o.octaves);
+  const { shift, phase } = seedLattice(o.seed ?? 0);
   let sum = 0;
+  let abs = 0;
   let f = o.frequency;
   let a = o.amplitude;
   for (let i = 0; i < MAX_OCTAVES; i++) {
     if (i >= octaves) break;
-    if (footprint === null) {
-      sum += a * Math.abs(perlin(f * x, f * y, f * z, null));
-    } else {
-      const w = octaveWeight(f, footprint);
-      if (w > 0) sum += a * w * Math.abs(perlin(f * x, f * y, f * z, null));
-    }
-    f *= o.lacunarity;
-    a *= o.persistence;
-  }
-  return sum;
-}
-
-/** Octave sum with gradient; `absolute` gives turbulence (|n|, sign(n)·∇n). */
-function gradSum(
-  x: number,
-  y: number,
-  z: number,
-  o: FractalOptions,
-  footprint: number | null,
-  absolute: boolean,
-): NoiseGrad {
-  const octaves = octaveCount(o.octaves);
-  const sum: NoiseGrad = [0, 0, 0, 0];
-  let f = o.frequency;
-  let a = o.amplitude;
-  for (let i = 0; i < MAX_OCTAVES; i++) {
-    if (i >= octaves) break;
-    const w = footprint === null ? 1 : octaveWeight(f, footprint);
+    const w = footprint > 0 ? octaveWeight(f, footprint) : 1;
     if (w > 0) {
-      const aw = footprint === null ? a : a * w;
-      perlin(f * x, f * y, f * z, NG);
-      if (absolute) {
-        const sf = sign(NG[0]) * f;
-        sum[0] += aw * Math.abs(NG[0]);
-        sum[1] += aw * (sf * NG[1]);
-        sum[2] += aw * (sf * NG[2]);
-        sum[3] += aw * (sf * NG[3]);
-      } else {
-        sum[0] += aw * NG[0];
-        sum[1] += aw * (f * NG[1]);
-        sum[2] += aw * (f * NG[2]);
-        sum[3] += aw * (f * NG[3]);
+      const n = perlin(cell(f * x, phase[0]), cell(f * y, phase[1]), cell(f * z, phase[2]), null, shift);
+      const aw = a * w;
+      sum += aw * n;
+      abs += aw * Math.abs(n);
+    }
+    f *= o.lacunarity;
+    a *= o.persistence;
+  }
+  return [sum, abs];
+}
+
+/** fractal.glsl octaveSumsGrad: octaveSums with gradients (∇ turbulence = Σ w_i a_i f_i sign(n_i) ∇n_i). */
+export function octaveSumsGrad(x: number, y: number, z: number, o: FractalOptions, footprint = 0): OctaveSums {
+  const octaves = octaveCount(o.octaves);
+  const { shift, phase } = seedLattice(o.seed ?? 0);
+  const fbmSum: NoiseGrad = [0, 0, 0, 0];
+  const turbulenceSum: NoiseGrad = [0, 0, 0, 0];
+  let f = o.frequency;
+  let a = o.amplitude;
+  for (let i = 0; i < MAX_OCTAVES; i++) {
+    if (i >= octaves) break;
+    const w = footprint > 0 ? octaveWeight(f, footprint) : 1;
+    if (w > 0) {
+      perlin(cell(f * x, phase[0]), cell(f * y, phase[1]), cell(f * z, phase[2]), NG, shift);
+      const aw = a * w;
+      const s = sign(NG[0]);
+      for (let k = 0; k < 4; k++) {
+        const term = aw * (k === 0 ? NG[0] : f * NG[k]); // term = (a w) vec4(n.x, f n.yzw)
+        fbmSum[k] += term;
+        turbulenceSum[k] += s * term;
       }
     }
     f *= o.lacunarity;
     a *= o.persistence;
   }
-  return sum;
+  return { fbm: fbmSum, turbulence: turbulenceSum };
 }
 
 const dot3 = (v: Vec3Tuple, x: number, y: number, z: number): number => v[0] * x + v[1] * y + v[2] * z;
 
-function marbleFromFbm(x: number, y: number, z: number, m: MarbleOptions, n: NoiseGrad): NoiseGrad {
+/** fractal.glsl marbleValue: |sin(k · dot(axis, p) + s · fbm)|. */
+export function marbleValue(fbmValue: number, x: number, y: number, z: number, m: MarbleOptions): number {
+  return Math.abs(Math.sin(m.k * dot3(m.axis, x, y, z) + m.s * fbmValue));
+}
+
+/** fractal.glsl marbleGradient: [marble, sign(sin T) cos T (k·axis + s ∇fbm)] from [fbm, ∇fbm]. */
+export function marbleGradient(n: NoiseGrad, x: number, y: number, z: number, m: MarbleOptions): NoiseGrad {
   const theta = m.k * dot3(m.axis, x, y, z) + m.s * n[0];
   const sinTheta = Math.sin(theta);
   const sc = sign(sinTheta) * Math.cos(theta);
@@ -481,12 +521,12 @@ function marbleFromFbm(x: number, y: number, z: number, m: MarbleOptions, n: Noi
 
 /** fBm: Σ a_i · cnoise(f_i · p). */
 export function fbm(x: number, y: number, z: number, o: FractalOptions = THESIS_TURBULENCE): number {
-  return fbmSum(x, y, z, o, null);
+  return octaveSums(x, y, z, o)[0];
 }
 
 /** Turbulence: Σ a_i · |cnoise(f_i · p)| (≥ 0). */
 export function turbulence(x: number, y: number, z: number, o: FractalOptions = THESIS_TURBULENCE): number {
-  return turbulenceSum(x, y, z, o, null);
+  return octaveSums(x, y, z, o)[1];
 }
 
 /** Marble: |sin(k · dot(axis, p) + s · fbm(p))|, in [0, 1]. */
@@ -497,17 +537,17 @@ export function marble(
   o: FractalOptions = THESIS_TURBULENCE,
   m: MarbleOptions = THESIS_MARBLE,
 ): number {
-  return Math.abs(Math.sin(m.k * dot3(m.axis, x, y, z) + m.s * fbmSum(x, y, z, o, null)));
+  return marbleValue(fbm(x, y, z, o), x, y, z, m);
 }
 
 /** [fbm, ∇fbm], ∇fbm = Σ a_i f_i ∇cnoise(f_i p). */
 export function fbmGrad(x: number, y: number, z: number, o: FractalOptions = THESIS_TURBULENCE): NoiseGrad {
-  return gradSum(x, y, z, o, null, false);
+  return octaveSumsGrad(x, y, z, o).fbm;
 }
 
 /** [turbulence, ∇turbulence], ∇ = Σ a_i f_i sign(n_i) ∇n_i (not differentiable where an n_i = 0). */
 export function turbulenceGrad(x: number, y: number, z: number, o: FractalOptions = THESIS_TURBULENCE): NoiseGrad {
-  return gradSum(x, y, z, o, null, true);
+  return octaveSumsGrad(x, y, z, o).turbulence;
 }
 
 /** [marble, ∇marble], ∇ = sign(sin T) cos T (k·axis + s ∇fbm) (not differentiable where sin T = 0). */
@@ -518,17 +558,17 @@ export function marbleGrad(
   o: FractalOptions = THESIS_TURBULENCE,
   m: MarbleOptions = THESIS_MARBLE,
 ): NoiseGrad {
-  return marbleFromFbm(x, y, z, m, gradSum(x, y, z, o, null, false));
+  return marbleGradient(fbmGrad(x, y, z, o), x, y, z, m);
 }
 
 /** Band-limited fbm: octave i weighted by octaveWeight(f_i, footprint); footprint 0 = fbm. */
 export function fbmBL(x: number, y: number, z: number, o: FractalOptions, footprint: number): number {
-  return fbmSum(x, y, z, o, footprint);
+  return octaveSums(x, y, z, o, footprint)[0];
 }
 
 /** Band-limited turbulence; footprint 0 = turbulence. */
 export function turbulenceBL(x: number, y: number, z: number, o: FractalOptions, footprint: number): number {
-  return turbulenceSum(x, y, z, o, footprint);
+  return octaveSums(x, y, z, o, footprint)[1];
 }
 
 /** Band-limited marble (its fBm is band-limited); footprint 0 = marble. */
@@ -540,17 +580,17 @@ export function marbleBL(
   m: MarbleOptions,
   footprint: number,
 ): number {
-  return Math.abs(Math.sin(m.k * dot3(m.axis, x, y, z) + m.s * fbmSum(x, y, z, o, footprint)));
+  return marbleValue(fbmBL(x, y, z, o, footprint), x, y, z, m);
 }
 
 /** Band-limited fbmGrad; footprint 0 = fbmGrad. */
 export function fbmGradBL(x: number, y: number, z: number, o: FractalOptions, footprint: number): NoiseGrad {
-  return gradSum(x, y, z, o, footprint, false);
+  return octaveSumsGrad(x, y, z, o, footprint).fbm;
 }
 
 /** Band-limited turbulenceGrad; footprint 0 = turbulenceGrad. */
 export function turbulenceGradBL(x: number, y: number, z: number, o: FractalOptions, footprint: number): NoiseGrad {
-  return gradSum(x, y, z, o, footprint, true);
+  return octaveSumsGrad(x, y, z, o, footprint).turbulence;
 }
 
 /** Band-limited marbleGrad; footprint 0 = marbleGrad. */
@@ -562,5 +602,5 @@ export function marbleGradBL(
   m: MarbleOptions,
   footprint: number,
 ): NoiseGrad {
-  return marbleFromFbm(x, y, z, m, gradSum(x, y, z, o, footprint, false));
+  return marbleGradient(fbmGradBL(x, y, z, o, footprint), x, y, z, m);
 }

@@ -1,7 +1,7 @@
 // GPU evaluation harness for the browser tests: evaluates GLSL expressions of a point p at many
 // sample points on WebGL2 and reads the results back as float32.
 //
-// Node side: loadShaderSources() reads src/shaders/**/*.glsl into the path → text table that
+// Node side: loadShaderSources() reads src/shaders and tests/glsl (*.glsl) into the path → text table that
 // resolveIncludes() takes; evalFragment() builds a fragment shader whose `u_mode` uniform selects
 // one vec4 expression of p. Browser side: gpuEvaluate() (run through page.evaluate) compiles the
 // programs, uploads each point set as an RGBA32F texture (one texel per point, xyz = p), draws a

@@ -215,8 +215,7 @@ void main() {
 #else
   vec3 p = v_modelPosition;
 #endif
-  // Seed: a far, irrational jump through the (period-289) lattice gives an unrelated pattern.
-  p = p * u_noiseScale + u_noiseOffset + float(u_noiseSeed) * vec3(17.31, -29.17, 41.73) + u_time * u_noiseFlow;
+  p = p * u_noiseScale + u_noiseOffset + u_time * u_noiseFlow;
 #ifdef BAND_LIMIT
   float footprint = max(length(dFdx(p)), length(dFdy(p)));
 #else
@@ -230,6 +229,7 @@ void main() {
   np.marbleAxis = MARBLE_AXIS == 0 ? vec3(1.0, 0.0, 0.0) : (MARBLE_AXIS == 1 ? vec3(0.0, 1.0, 0.0) : vec3(0.0, 0.0, 1.0));
   np.marbleFrequency = u_marbleFrequency;
   np.marbleDistortion = u_marbleDistortion;
+  np.seed = u_noiseSeed; // a lattice shift inside the hash (noise/field.glsl), not an offset of p
 #ifdef NOISE_GRADIENT
   NoiseField field = noiseField(p, np, footprint);
 #else

@@ -1,9 +1,9 @@
 // noise/common.glsl -- lattice hashing and fade helpers of the textureless GLSL noise.
 //
 // Purpose
-//   The building blocks shared by noise/perlin.glsl and noise/simplex.glsl: a permutation
-//   polynomial replaces Perlin's permutation table, so the noise needs no texture and no
-//   uniform. The first five functions are copied verbatim from the reference (names and
+//   The building blocks of noise/perlin.glsl (and of the test-only noise/simplex.glsl in
+//   tests/glsl): a permutation polynomial replaces Perlin's permutation table, so the noise
+//   needs no texture and no uniform. The first five functions are copied verbatim from the reference (names and
 //   operation order kept, so the noise code reads like the paper and stays bit-identical
 //   to it); fadeDerivative is Patina's addition for the analytic gradients.
 //
@@ -33,8 +33,8 @@
 //   https://github.com/ashima/webgl-noise (now https://github.com/stegu/webgl-noise);
 //   K. Perlin, "Improving noise", SIGGRAPH 2002 (the quintic fade).
 //
-// Mirror: src/math/noise.ts -- change both together. tests/unit/noise.test.ts checks that
-// the reference bodies here equal glsl-noise's (whitespace and comments ignored).
+// Mirror: src/math/noise.ts -- change both together. tests/unit/shaders/noise/common.test.ts
+// checks that the reference bodies here equal glsl-noise's (whitespace and comments ignored).
 
 #ifndef NOISE_COMMON_GLSL
 #define NOISE_COMMON_GLSL

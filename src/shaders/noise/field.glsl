@@ -1,18 +1,38 @@
-// noise/field.glsl -- one octave loop that yields fBm, turbulence and marble of the same
-// noise field together, each with its analytic gradient.
+// noise/field.glsl -- the app's noise field: fBm, turbulence and marble of one octave loop
+// together, each with its analytic gradient, on the lattice picked by the seed.
 //
 // Purpose
 //   Patina's layers (dirt, worn roughness, albedo, metallic, bump, relief colour) all read one
 //   noise field, so a single loop of cnoiseGrad serves them: octave i contributes
 //     fBm        += a_i * w_i * n_i             grad += a_i * w_i * f_i * grad n_i
 //     turbulence += a_i * w_i * |n_i|           grad += a_i * w_i * f_i * sign(n_i) * grad n_i
-//   with n_i = cnoise(f_i p), f_i = frequency * lacunarity^i, a_i = amplitude * persistence^i,
-//   and w_i = octaveWeight(f_i, footprint) (band-limiting; footprint 0 gives w_i = 1). Marble
-//   follows from fBm: m = |sin(T)|, T = k * axis.p + s * fBm, grad m = sign(sin T) cos T
-//   (k axis + s grad fBm). Equal to fbmGradBL / turbulenceGradBL / marbleGradBL of
-//   noise/fractal.glsl with the same arguments (mirror: src/math/noise.ts noiseField).
+//   with n_i = cnoise(f_i p + phase, k), f_i = frequency * lacunarity^i, a_i = amplitude *
+//   persistence^i, w_i = octaveWeight(f_i, footprint) (band-limiting; footprint 0 gives
+//   w_i = 1) and (k, phase) = noiseSeedLattice(seed). Marble follows from fBm: m = |sin(T)|,
+//   T = marbleFrequency * axis.p + marbleDistortion * fBm. The loops are octaveSums /
+//   octaveSumsGrad of noise/fractal.glsl (mirror: src/math/noise.ts, fbmGradBL & co. with
+//   FractalOptions.seed).
+//
+// Seed: noiseSeedLattice(seed) moves the lattice of every octave, never p. With s = max(seed, 0)
+//   and q = s / 289 (integer division):
+//     shift = (97 s, 151 s + 89 q, 233 s + 131 q) mod 289        whole cells, inside the hash
+//     phase = (1024 + (1597 s, 2207 s, 3571 s) mod 2048) / 4096  in [1/4, 3/4); 0 for seed 0
+//   The shift decorrelates: the noise has period 289, so adding whole cells to the integer cell
+//   before mod289 is cnoise(P + shift) exactly (integers are exact in float32) while fract(P)
+//   keeps every bit. 97, 151, 233 are prime to 289 = 17^2, so neighbouring seeds land far apart;
+//   the shift is injective for seeds below 289^2. The phase moves the lattice points themselves:
+//   there every octave's noise is 0 (with lacunarity 2 the coarse lattice points are lattice
+//   points of all octaves), so without it turbulence would keep the same pinpoints of 0 for
+//   every seed. It costs one float32 rounding of f_i p + phase, a number below |f_i p| + 1: at
+//   most one bit of the cell fraction.
+//   Why not the old offset of p, p + seed * (17.31, -29.17, 41.73): at seed 999 it grew |p| to
+//   ~4e4, where float32 keeps 2^-8 of a unit, i.e. 4 steps per cell at frequency 64 and less
+//   than one in the finest octaves: fine octaves and the analytic gradient broke up. A
+//   per-octave wrap of f_i p + offset would need the wrap itself done exactly, which the
+//   lattice shift gets for free. Seed 0 is glsl-noise's cnoise, bit for bit.
 //
 // Signatures
+//   NoiseLattice noiseSeedLattice(int seed)
 //   NoiseField noiseField(vec3 p, NoiseParams np, float footprint)      value + gradient
 //   NoiseField noiseFieldValue(vec3 p, NoiseParams np, float footprint) value only (.x),
 //                                                                       gradients left 0
@@ -39,6 +59,7 @@ struct NoiseParams {
   vec3 marbleAxis;
   float marbleFrequency;
   float marbleDistortion;
+  int seed;
 };
 
 struct NoiseField {
@@ -47,53 +68,27 @@ struct NoiseField {
   vec4 marble;
 };
 
-void finishMarble(inout NoiseField r, vec3 p, NoiseParams np) {
-  float T = np.marbleFrequency * dot(np.marbleAxis, p) + np.marbleDistortion * r.fbm.x;
-  float s = sin(T);
-  vec3 dT = np.marbleFrequency * np.marbleAxis + np.marbleDistortion * r.fbm.yzw;
-  r.marble = vec4(abs(s), sign(s) * cos(T) * dT);
+// The lattice of a seed: whole cells `shift` (decorrelate) and a sub-cell `phase` (moves the
+// lattice points, where every octave's noise is 0); both 0 for seed 0.
+NoiseLattice noiseSeedLattice(int seed) {
+  int s = max(seed, 0);
+  vec3 shift = vec3((ivec3(97, 151, 233) * s + ivec3(0, 89, 131) * (s / 289)) % 289);
+  vec3 phase = vec3(ivec3(1024) + (ivec3(1597, 2207, 3571) * s) % 2048) / 4096.0;
+  return NoiseLattice(shift, s == 0 ? vec3(0.0) : phase);
 }
 
 NoiseField noiseField(vec3 p, NoiseParams np, float footprint) {
-  NoiseField r;
-  r.fbm = vec4(0.0);
-  r.turbulence = vec4(0.0);
-  float f = np.frequency;
-  float a = np.amplitude;
-  for (int i = 0; i < NOISE_OCTAVES; i++) {
-    float w = footprint > 0.0 ? octaveWeight(f, footprint) : 1.0;
-    if (w > 0.0) {
-      vec4 n = cnoiseGrad(f * p);
-      vec4 term = (a * w) * vec4(n.x, f * n.yzw);
-      r.fbm += term;
-      r.turbulence += sign(n.x) * term;
-    }
-    f *= np.lacunarity;
-    a *= np.persistence;
-  }
-  finishMarble(r, p, np);
-  return r;
+  OctaveSums sums = octaveSumsGrad(p, np.frequency, np.amplitude, np.persistence, np.lacunarity, NOISE_OCTAVES,
+                                   footprint, noiseSeedLattice(np.seed));
+  vec4 m = marbleGradient(sums.fbm, p, np.marbleAxis, np.marbleFrequency, np.marbleDistortion);
+  return NoiseField(sums.fbm, sums.turbulence, m);
 }
 
 NoiseField noiseFieldValue(vec3 p, NoiseParams np, float footprint) {
-  NoiseField r;
-  r.fbm = vec4(0.0);
-  r.turbulence = vec4(0.0);
-  float f = np.frequency;
-  float a = np.amplitude;
-  for (int i = 0; i < NOISE_OCTAVES; i++) {
-    float w = footprint > 0.0 ? octaveWeight(f, footprint) : 1.0;
-    if (w > 0.0) {
-      float n = cnoise(f * p);
-      r.fbm.x += a * w * n;
-      r.turbulence.x += a * w * abs(n);
-    }
-    f *= np.lacunarity;
-    a *= np.persistence;
-  }
-  float T = np.marbleFrequency * dot(np.marbleAxis, p) + np.marbleDistortion * r.fbm.x;
-  r.marble = vec4(abs(sin(T)), 0.0, 0.0, 0.0);
-  return r;
+  vec2 sums = octaveSums(p, np.frequency, np.amplitude, np.persistence, np.lacunarity, NOISE_OCTAVES,
+                         footprint, noiseSeedLattice(np.seed));
+  float m = marbleValue(sums.x, p, np.marbleAxis, np.marbleFrequency, np.marbleDistortion);
+  return NoiseField(vec4(sums.x, 0.0, 0.0, 0.0), vec4(sums.y, 0.0, 0.0, 0.0), vec4(m, 0.0, 0.0, 0.0));
 }
 
 vec4 fieldFractal(NoiseField f, int kind) {

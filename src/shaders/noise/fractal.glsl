@@ -1,51 +1,57 @@
-// noise/fractal.glsl -- octave sums of classic noise: fBm, turbulence and marble, each with
-// an analytic-gradient variant and a band-limited (anti-aliased) variant.
+// noise/fractal.glsl -- the octave loops of classic noise: fBm and turbulence together, with
+// or without their analytic gradient, optionally band-limited, on a seed-shifted lattice.
 //
 // Purpose
 //   The thesis' "sum of octaves" (chapter 1): octave i samples cnoise at frequency
 //   f_i = frequency * lacunarity^i with amplitude a_i = amplitude * persistence^i.
-//     fbm(p)        = sum_i a_i * n_i                       n_i = cnoise(f_i * p)
-//     turbulence(p) = sum_i a_i * |n_i|                     (thesis Figure 3; >= 0)
-//     marble(p)     = |sin(k * dot(axis, p) + s * fbm(p))|  (in [0, 1]; thesis: axis = x,
-//                                                            k = s = 1: vertical veins)
-//   The *Grad variants return vec4(value, d/dx, d/dy, d/dz), built on cnoiseGrad:
-//     grad fbm        = sum_i a_i * f_i * grad n(f_i p)
-//     grad turbulence = sum_i a_i * f_i * sign(n_i) * grad n(f_i p)   (kink where n_i = 0)
-//     grad marble     = sign(sin T) * cos(T) * (k * axis + s * grad fbm),
-//                       T = k * dot(axis, p) + s * fbm(p)              (kink where sin T = 0)
-//   The value-only functions call cnoise only (cheaper); their value equals .x of the
-//   *Grad variant with the same arguments (same operations; bit-identical on SwiftShader).
+//     fbm(p)        = sum_i a_i * w_i * n_i      n_i = cnoise(f_i * p + phase, shift)
+//     turbulence(p) = sum_i a_i * w_i * |n_i|               (thesis Figure 3; >= 0)
+//     grad fbm        = sum_i a_i * w_i * f_i * grad n_i
+//     grad turbulence = sum_i a_i * w_i * f_i * sign(n_i) * grad n_i   (kink where n_i = 0)
+//   Every fractal of Patina is built on the two loops below (one value-only, one with the
+//   gradient), so the octave arithmetic exists once: noise/field.glsl (the app's layers and
+//   studies), fbm / fbmGrad here (the water study), and the test-only variants of
+//   tests/glsl/noise/fractal-variants.glsl. Marble is derived from fBm (marbleValue,
+//   marbleGradient): m = |sin(T)|, T = k * dot(axis, p) + s * fbm(p),
+//   grad m = sign(sin T) * cos(T) * (k * axis + s * grad fbm)   (kink where sin T = 0).
 //
 // Signatures (p: noise-space position, e.g. the normalised model-frame position)
-//   float fbm       (vec3 p, float frequency, float amplitude, float persistence,
-//                    float lacunarity, int octaves)
-//   float turbulence(... same ...)
-//   float marble    (... same ..., vec3 axis, float k, float s)
-//   vec4  fbmGrad / turbulenceGrad / marbleGrad        (same arguments as above)
-//   float fbmBL / turbulenceBL / marbleBL              (same arguments + float footprint)
-//   vec4  fbmGradBL / turbulenceGradBL / marbleGradBL  (same arguments + float footprint)
+//   vec2        octaveSums    (vec3 p, float frequency, float amplitude, float persistence,
+//                              float lacunarity, int octaves, float footprint,
+//                              NoiseLattice lattice)
+//                 -> vec2(fbm, turbulence)                            (cnoise only: cheaper)
+//   OctaveSums  octaveSumsGrad(... same ...)
+//                 -> .fbm, .turbulence: vec4(value, d/dx, d/dy, d/dz)  (cnoiseGrad)
+//   float fbm    (vec3 p, float frequency, float amplitude, float persistence, float lacunarity,
+//                 int octaves)               = octaveSums(..., 0.0, GLSL_NOISE_LATTICE).x
+//   vec4  fbmGrad(... same ...)              = octaveSumsGrad(..., 0.0, GLSL_NOISE_LATTICE).fbm
+//   float marbleValue   (float fbmValue, vec3 p, vec3 axis, float k, float s)
+//   vec4  marbleGradient(vec4 fbmGradient, vec3 p, vec3 axis, float k, float s)
 //   float octaveWeight(float frequency, float footprint)
-//   Thesis / CONTRACT.md section 7 parameters: frequency 4, amplitude 0.5, persistence 0.5,
-//   lacunarity 2, octaves 4, i.e. fbm(p, 4.0, 0.5, 0.5, 2.0, 4) is the contract's fbm(p).
+//   The value of the value-only loop equals .x of the gradient loop (same operations;
+//   bit-identical on SwiftShader). Thesis / CONTRACT.md section 7 parameters: frequency 4,
+//   amplitude 0.5, persistence 0.5, lacunarity 2, octaves 4: fbm(p, 4.0, 0.5, 0.5, 2.0, 4).
 //
-// Octaves: 1..NOISE_MAX_OCTAVES (8). The loops run to the constant 8 and break at
-//   `octaves`; octaves <= 0 gives 0, octaves > 8 is treated as 8.
+// Octaves: 1..NOISE_MAX_OCTAVES (8). The loops run to the constant 8 and break at `octaves`
+//   (callers pass a compile-time constant such as NOISE_OCTAVES, so the loop unrolls);
+//   octaves <= 0 gives 0, octaves > 8 is treated as 8.
 //
-// Band-limiting (the *BL variants): `footprint` is the size of one pixel in the space of p,
-//   computed by the caller, e.g. length(fwidth(p)) (or max of the two screen derivatives).
-//   Octave i's weight is multiplied by
-//     octaveWeight(f_i, footprint) = 1 - smoothstep(0.25, 0.5, f_i * footprint)
+// Lattice: NoiseLattice(shift, phase), the same for every octave; noise/field.glsl derives it
+//   from the seed. GLSL_NOISE_LATTICE (both 0) is glsl-noise's cnoise, bit for bit.
+//
+// Band-limiting: `footprint` is the size of one pixel in the space of p, computed by the
+//   caller, e.g. max(length(dFdx(p)), length(dFdy(p))). Octave i's weight is
+//     w_i = octaveWeight(f_i, footprint) = 1 - smoothstep(0.25, 0.5, f_i * footprint)
 //   f_i * footprint is the pixel size in lattice cells of octave i (the noise has about one
 //   feature per lattice cell). Below 0.25 (4 or more pixels per cell) the octave is kept
 //   whole; at 0.5 and above (2 pixels per cell or fewer: the Nyquist limit for features one
 //   cell wide) it would only alias, so its weight is 0 and it is not evaluated at all; between
 //   it fades out smoothly, so octaves disappear without popping as the camera moves away.
-//   footprint = 0.0 turns band-limiting off: every weight is exactly 1 and each *BL
-//   function returns exactly what its unlimited counterpart returns. The weight is a
+//   footprint = 0.0 turns band-limiting off: every weight is exactly 1. The weight is a
 //   constant for the purpose of the gradient (footprint is a per-pixel input, not a
 //   function of p). Removed octaves of turbulence also remove their mean (|n| > 0 on
-//   average), so distant turbulence gets slightly lower; callers may compensate. The sine
-//   carrier of marble is not band-limited (only its fBm is).
+//   average), so distant turbulence gets slightly lower. The sine carrier of marble is not
+//   band-limited (only its fBm is).
 //
 // Time: the functions have no time argument; animate with f(p + velocity * t, ...) or
 //   f(vec3(p.xy, p.z + t), ...) (the thesis animates water with fbm(x, y + t * flow, t)).
@@ -61,7 +67,8 @@
 //   textbook techniques under no licence.
 //
 // Needs noise/perlin.glsl (included). GLSL ES 3.00; no state, no uniforms, no in/out.
-// Mirror: src/math/noise.ts -- change both together.
+// Mirror: src/math/noise.ts (octaveSums, octaveSumsGrad, fbm, fbmGrad, marble*) -- change
+// both together.
 
 #ifndef NOISE_FRACTAL_GLSL
 #define NOISE_FRACTAL_GLSL
@@ -77,170 +84,86 @@ float octaveWeight(float frequency, float footprint)
   return 1.0 - smoothstep(0.25, 0.5, frequency * footprint);
 }
 
-// ---- value only (cnoise) -----------------------------------------------------------------
+// The lattice the noise is read on (noise/field.glsl derives it from the seed): each octave's
+// cell coordinate f_i * p is moved by `phase`, a fraction of a cell (one float32 rounding of a
+// coordinate that stays below |f_i p| + 1), and its integer cell by `shift` inside the hash
+// (exact, see noise/perlin.glsl). Both zero: glsl-noise's lattice, bit for bit.
+struct NoiseLattice {
+  vec3 shift;  // integers
+  vec3 phase;  // in [0, 1)
+};
+
+const NoiseLattice GLSL_NOISE_LATTICE = NoiseLattice(vec3(0.0), vec3(0.0));
+
+struct OctaveSums {
+  vec4 fbm;        // (value, d/dx, d/dy, d/dz)
+  vec4 turbulence;
+};
+
+// vec2(fbm, turbulence), values only.
+vec2 octaveSums(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
+                float footprint, NoiseLattice lattice)
+{
+  vec2 sum = vec2(0.0);
+  float f = frequency;
+  float a = amplitude;
+  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
+    if (i >= octaves) break;
+    float w = footprint > 0.0 ? octaveWeight(f, footprint) : 1.0;
+    if (w > 0.0) {
+      float n = cnoise(f * p + lattice.phase, lattice.shift);
+      sum += (a * w) * vec2(n, abs(n));
+    }
+    f *= lacunarity;
+    a *= persistence;
+  }
+  return sum;
+}
+
+// fBm and turbulence with their gradients.
+OctaveSums octaveSumsGrad(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
+                          float footprint, NoiseLattice lattice)
+{
+  OctaveSums r = OctaveSums(vec4(0.0), vec4(0.0));
+  float f = frequency;
+  float a = amplitude;
+  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
+    if (i >= octaves) break;
+    float w = footprint > 0.0 ? octaveWeight(f, footprint) : 1.0;
+    if (w > 0.0) {
+      vec4 n = cnoiseGrad(f * p + lattice.phase, lattice.shift);
+      vec4 term = (a * w) * vec4(n.x, f * n.yzw);
+      r.fbm += term;
+      r.turbulence += sign(n.x) * term;
+    }
+    f *= lacunarity;
+    a *= persistence;
+  }
+  return r;
+}
 
 float fbm(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves)
 {
-  float sum = 0.0;
-  float f = frequency;
-  float a = amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
-    if (i >= octaves) break;
-    sum += a * cnoise(f * p);
-    f *= lacunarity;
-    a *= persistence;
-  }
-  return sum;
+  return octaveSums(p, frequency, amplitude, persistence, lacunarity, octaves, 0.0, GLSL_NOISE_LATTICE).x;
 }
-
-float turbulence(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves)
-{
-  float sum = 0.0;
-  float f = frequency;
-  float a = amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
-    if (i >= octaves) break;
-    sum += a * abs(cnoise(f * p));
-    f *= lacunarity;
-    a *= persistence;
-  }
-  return sum;
-}
-
-float marble(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
-             vec3 axis, float k, float s)
-{
-  return abs(sin(k * dot(axis, p) + s * fbm(p, frequency, amplitude, persistence, lacunarity, octaves)));
-}
-
-// ---- value and gradient (cnoiseGrad) -----------------------------------------------------
 
 vec4 fbmGrad(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves)
 {
-  vec4 sum = vec4(0.0);
-  float f = frequency;
-  float a = amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
-    if (i >= octaves) break;
-    vec4 n = cnoiseGrad(f * p);
-    sum += a * vec4(n.x, f * n.yzw);
-    f *= lacunarity;
-    a *= persistence;
-  }
-  return sum;
+  return octaveSumsGrad(p, frequency, amplitude, persistence, lacunarity, octaves, 0.0, GLSL_NOISE_LATTICE).fbm;
 }
 
-vec4 turbulenceGrad(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves)
+// Marble |sin(k * dot(axis, p) + s * fbm)| from an fBm value ...
+float marbleValue(float fbmValue, vec3 p, vec3 axis, float k, float s)
 {
-  vec4 sum = vec4(0.0);
-  float f = frequency;
-  float a = amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
-    if (i >= octaves) break;
-    vec4 n = cnoiseGrad(f * p);
-    sum += a * vec4(abs(n.x), sign(n.x) * f * n.yzw);
-    f *= lacunarity;
-    a *= persistence;
-  }
-  return sum;
+  return abs(sin(k * dot(axis, p) + s * fbmValue));
 }
 
-vec4 marbleGrad(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
-                vec3 axis, float k, float s)
+// ... and with its gradient, from the fBm's (value, gradient).
+vec4 marbleGradient(vec4 fbmGradient, vec3 p, vec3 axis, float k, float s)
 {
-  vec4 n = fbmGrad(p, frequency, amplitude, persistence, lacunarity, octaves);
-  float theta = k * dot(axis, p) + s * n.x;
+  float theta = k * dot(axis, p) + s * fbmGradient.x;
   float sinTheta = sin(theta);
-  return vec4(abs(sinTheta), sign(sinTheta) * cos(theta) * (k * axis + s * n.yzw));
-}
-
-// ---- band-limited value only -------------------------------------------------------------
-
-float fbmBL(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
-            float footprint)
-{
-  float sum = 0.0;
-  float f = frequency;
-  float a = amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
-    if (i >= octaves) break;
-    float w = octaveWeight(f, footprint);
-    if (w > 0.0) sum += (a * w) * cnoise(f * p);
-    f *= lacunarity;
-    a *= persistence;
-  }
-  return sum;
-}
-
-float turbulenceBL(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
-                   float footprint)
-{
-  float sum = 0.0;
-  float f = frequency;
-  float a = amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
-    if (i >= octaves) break;
-    float w = octaveWeight(f, footprint);
-    if (w > 0.0) sum += (a * w) * abs(cnoise(f * p));
-    f *= lacunarity;
-    a *= persistence;
-  }
-  return sum;
-}
-
-float marbleBL(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
-               vec3 axis, float k, float s, float footprint)
-{
-  return abs(sin(k * dot(axis, p) + s * fbmBL(p, frequency, amplitude, persistence, lacunarity, octaves, footprint)));
-}
-
-// ---- band-limited value and gradient -----------------------------------------------------
-
-vec4 fbmGradBL(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
-               float footprint)
-{
-  vec4 sum = vec4(0.0);
-  float f = frequency;
-  float a = amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
-    if (i >= octaves) break;
-    float w = octaveWeight(f, footprint);
-    if (w > 0.0) {
-      vec4 n = cnoiseGrad(f * p);
-      sum += (a * w) * vec4(n.x, f * n.yzw);
-    }
-    f *= lacunarity;
-    a *= persistence;
-  }
-  return sum;
-}
-
-vec4 turbulenceGradBL(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
-                      float footprint)
-{
-  vec4 sum = vec4(0.0);
-  float f = frequency;
-  float a = amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
-    if (i >= octaves) break;
-    float w = octaveWeight(f, footprint);
-    if (w > 0.0) {
-      vec4 n = cnoiseGrad(f * p);
-      sum += (a * w) * vec4(abs(n.x), sign(n.x) * f * n.yzw);
-    }
-    f *= lacunarity;
-    a *= persistence;
-  }
-  return sum;
-}
-
-vec4 marbleGradBL(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
-                  vec3 axis, float k, float s, float footprint)
-{
-  vec4 n = fbmGradBL(p, frequency, amplitude, persistence, lacunarity, octaves, footprint);
-  float theta = k * dot(axis, p) + s * n.x;
-  float sinTheta = sin(theta);
-  return vec4(abs(sinTheta), sign(sinTheta) * cos(theta) * (k * axis + s * n.yzw));
+  return vec4(abs(sinTheta), sign(sinTheta) * cos(theta) * (k * axis + s * fbmGradient.yzw));
 }
 
 #endif // NOISE_FRACTAL_GLSL

@@ -6,15 +6,23 @@
 //   its exact first derivatives (bump mapping without finite differences).
 //
 // Functions
-//   float cnoise(vec3 P)
-//     in:  P  noise-space position (lattice spacing 1; period 289 in x, y and z)
+//   float cnoise(vec3 P, vec3 shift)
+//     in:  P      noise-space position (lattice spacing 1; period 289 in x, y and z)
+//          shift  lattice shift: integers in [0, 289) (the seed, see noise/field.glsl);
+//                 vec3(0.0) is glsl-noise's cnoise(P), bit for bit
 //     out: noise value, roughly in [-1, 1]: random samples rarely leave [-1.1, 1.1] (max
 //          |cnoise| over 10^6 random points: 1.1006), the extrema reach about +-1.13; mean 0,
 //          exactly 0 at every integer lattice point, C2 continuous. Clamp if you need [-1, 1].
-//     The body is the reference's, character for character (tests/unit/noise.test.ts compares
-//     it with node_modules/glsl-noise/classic/3d.glsl, whitespace and comments ignored), so on
-//     a given GPU it is bit-identical to glsl-noise's cnoise.
-//   vec4 cnoiseGrad(vec3 P)
+//     The body is the reference's, character for character, except `floor(P) + shift` in its
+//     first statement (tests/unit/shaders/noise/perlin.test.ts compares it with
+//     node_modules/glsl-noise/classic/3d.glsl, whitespace and comments ignored;
+//     tests/e2e/noise-parity.spec.ts checks bit-identity on the GPU at shift 0).
+//   Why the seed is a lattice shift: the noise is periodic with period 289, so moving the
+//     integer cell coordinate by an integer vector k before mod289 gives cnoise(P + k) exactly
+//     (integers below 2^24 are exact in float32) while fract(P), and with it every bit of the
+//     position inside the cell, is untouched. Adding k (or any large offset) to P itself would
+//     grow |P| and cost fractional bits: at |P| ~ 4e4 float32 keeps 2^-8 of a cell.
+//   vec4 cnoiseGrad(vec3 P, vec3 shift)
 //     out: vec4(value, d/dx, d/dy, d/dz). .x is computed by the statements of cnoise (same
 //          value). Derivation: inside the lattice cell of P the noise is
 //            2.2 * trilinear(n_ijk; u),  n_ijk = dot(g_ijk, fract(P) - ijk),  u = fade(fract(P)),
@@ -24,8 +32,8 @@
 //          dT/du_y = mix(n_z.z - n_z.x, n_z.w - n_z.y, u_x), dT/du_z = bilinear(n_ij1 - n_ij0).
 //          Costs about 1.5 cnoise; replaces the 4 to 6 cnoise calls of finite differences.
 //
-// Time: the noise has no time argument; animate with cnoise(p + offset) or
-//   cnoise(vec3(p.xy, p.z + t)) (the thesis' extra dimension for time, Figure 8).
+// Time: the noise has no time argument; animate with cnoise(p + offset, shift) or
+//   cnoise(vec3(p.xy, p.z + t), shift) (the thesis' extra dimension for time, Figure 8).
 //
 // Author / credit
 //   cnoise: Stefan Gustavson (stefan.gustavson@liu.se), version 2011-10-11, with Ian McEwan
@@ -46,10 +54,10 @@
 
 #include "noise/common.glsl"
 
-// Classic Perlin noise (glsl-noise classic/3d.glsl, verbatim)
-float cnoise(vec3 P)
+// Classic Perlin noise (glsl-noise classic/3d.glsl, verbatim but for `+ shift`)
+float cnoise(vec3 P, vec3 shift)
 {
-  vec3 Pi0 = floor(P); // Integer part for indexing
+  vec3 Pi0 = floor(P) + shift; // Integer part for indexing
   vec3 Pi1 = Pi0 + vec3(1.0); // Integer part + 1
   Pi0 = mod289(Pi0);
   Pi1 = mod289(Pi1);
@@ -116,10 +124,10 @@ float cnoise(vec3 P)
   return 2.2 * n_xyz;
 }
 
-// Classic Perlin noise and its gradient: vec4(cnoise(P), grad cnoise(P)).
-vec4 cnoiseGrad(vec3 P)
+// Classic Perlin noise and its gradient: vec4(cnoise(P, shift), grad cnoise(P, shift)).
+vec4 cnoiseGrad(vec3 P, vec3 shift)
 {
-  vec3 Pi0 = floor(P); // Integer part for indexing
+  vec3 Pi0 = floor(P) + shift; // Integer part for indexing
   vec3 Pi1 = Pi0 + vec3(1.0); // Integer part + 1
   Pi0 = mod289(Pi0);
   Pi1 = mod289(Pi1);

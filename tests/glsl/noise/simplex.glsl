@@ -3,13 +3,15 @@
 // Purpose
 //   Ashima Arts' textureless 3D simplex noise, as in glsl-noise simplex/3d.glsl: cheaper than
 //   classic noise in 3D (4 corners instead of 8), with no axis-aligned artefacts. snoiseGrad
-//   returns the value and its exact first derivatives.
+//   returns the value and its exact first derivatives. Test-only (tests/glsl, not shipped):
+//   no app shader uses simplex noise; it stays checked against glsl-noise and its CPU mirror
+//   (tests/e2e/noise-parity.spec.ts) so a study can adopt it by moving the file back.
 //
 // Functions
 //   float snoise(vec3 v)
 //     in:  v  noise-space position (period 289 along the skewed lattice)
 //     out: noise value, roughly in [-1, 1] (extrema about +-1.04), mean 0.
-//     Body verbatim from the reference (tests/unit/noise.test.ts compares it with
+//     Body verbatim from the reference (tests/unit/glsl/noise.test.ts compares it with
 //     node_modules/glsl-noise/simplex/3d.glsl, whitespace and comments ignored).
 //   vec4 snoiseGrad(vec3 v)
 //     out: vec4(value, d/dx, d/dy, d/dz); .x is computed by the same operations as snoise(v).

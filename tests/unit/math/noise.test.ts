@@ -1,20 +1,15 @@
-// Unit tests of the noise: src/math/noise.ts (CPU mirror) and src/shaders/noise/*.glsl (GPU chunks).
+// Unit tests of src/math/noise.ts, the CPU mirror of the GLSL noise (its GPU parity is
+// tests/e2e/noise-parity.spec.ts; the GLSL text checks are beside each chunk, in
+// tests/unit/shaders/noise/ and tests/unit/glsl/noise/).
 //
 // Oracles, independent of the code under test:
-// - the GLSL files of the npm package glsl-noise (the reference), read with fs: the GPU chunks must
-//   contain their function bodies verbatim;
-// - a literal transcription of glsl-noise's cnoise and snoise in this file, statement by statement,
-//   over a small GLSL vector library whose arithmetic is either float64 or float32 (Math.fround after
-//   every operation, i.e. what a GPU computes);
-// - central differences for the analytic gradients.
-import { mulberry32 } from '../random';
-import { readFileSync, existsSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { dirname, resolve } from 'node:path';
+// - a literal transcription of glsl-noise's cnoise and snoise (tests/unit/helpers/glsl-noise-reference.ts),
+//   statement by statement, in float64 or float32 arithmetic (what a GPU computes);
+// - central differences for the analytic gradients;
+// - the period 289 of the lattice, for the seed's lattice shift.
+import { mulberry32 } from '../../random';
 import { describe, expect, it } from 'vitest';
 import {
-  BAND_LIMIT_END,
-  BAND_LIMIT_START,
   MAX_OCTAVES,
   THESIS_MARBLE,
   THESIS_TURBULENCE,
@@ -30,7 +25,10 @@ import {
   marbleBL,
   marbleGrad,
   marbleGradBL,
+  octaveSums,
+  octaveSumsGrad,
   octaveWeight,
+  seedLattice,
   snoise,
   snoiseGrad,
   turbulence,
@@ -40,16 +38,14 @@ import {
   type FractalOptions,
   type MarbleOptions,
   type NoiseGrad,
-} from '../../src/math/noise';
+} from '../../../src/math/noise';
 
-const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
-const SHADERS = resolve(ROOT, 'src/shaders');
-const read = (path: string): string => readFileSync(resolve(ROOT, path), 'utf8');
+import { F32, F64, cnoiseRef, snoiseRef, type Round } from '../helpers/glsl-noise-reference';
 
 // ---- deterministic random points -----------------------------------------------------------------
 
-
 type P3 = [number, number, number];
+const f32 = Math.fround;
 
 function randomPoints(n: number, seed: number, lo: number, hi: number, float32 = false): P3[] {
   const r = mulberry32(seed);
@@ -59,263 +55,6 @@ function randomPoints(n: number, seed: number, lo: number, hi: number, float32 =
   };
   return Array.from({ length: n }, (): P3 => [c(), c(), c()]);
 }
-
-// ---- a tiny GLSL vector library with selectable float precision ------------------------------------
-
-type V = number[];
-type A = V | number;
-type Round = (x: number) => number;
-
-interface Glsl {
-  add(a: A, b: A): V;
-  sub(a: A, b: A): V;
-  mul(a: A, b: A): V;
-  neg(a: A): V;
-  floor(a: A): V;
-  fract(a: A): V;
-  abs(a: A): V;
-  step(edge: A, x: A): V;
-  min(a: A, b: A): V;
-  max(a: A, b: A): V;
-  dot(a: V, b: V): number;
-  mix(x: A, y: A, a: A): V;
-}
-
-function makeGlsl(R: Round): Glsl {
-  const vec = (a: A): V => (typeof a === 'number' ? [a] : a);
-  const at = (v: V, i: number): number => v[v.length === 1 ? 0 : i];
-  const size = (...vs: V[]): number => {
-    const n = Math.max(...vs.map((v) => v.length));
-    for (const v of vs) if (v.length !== 1 && v.length !== n) throw new Error('GLSL size mismatch');
-    return n;
-  };
-  const map2 = (a: A, b: A, f: (x: number, y: number) => number): V => {
-    const va = vec(a);
-    const vb = vec(b);
-    return Array.from({ length: size(va, vb) }, (_, i) => R(f(at(va, i), at(vb, i))));
-  };
-  const map1 = (a: A, f: (x: number) => number): V => vec(a).map((x) => R(f(x)));
-  return {
-    add: (a, b) => map2(a, b, (x, y) => x + y),
-    sub: (a, b) => map2(a, b, (x, y) => x - y),
-    mul: (a, b) => map2(a, b, (x, y) => x * y),
-    neg: (a) => map1(a, (x) => -x),
-    floor: (a) => map1(a, Math.floor),
-    fract: (a) => map1(a, (x) => x - Math.floor(x)),
-    abs: (a) => map1(a, Math.abs),
-    step: (e, x) => map2(e, x, (edge, v) => (v < edge ? 0 : 1)),
-    min: (a, b) => map2(a, b, Math.min),
-    max: (a, b) => map2(a, b, Math.max),
-    dot: (a, b) => {
-      size(a, b);
-      let s = R(a[0] * b[0]);
-      for (let i = 1; i < a.length; i++) s = R(s + R(a[i] * b[i]));
-      return s;
-    },
-    mix: (x, y, a) => {
-      const vx = vec(x);
-      const vy = vec(y);
-      const va = vec(a);
-      return Array.from({ length: size(vx, vy, va) }, (_, i) =>
-        R(R(at(vx, i) * R(1 - at(va, i))) + R(at(vy, i) * at(va, i))),
-      );
-    },
-  };
-}
-
-const F64 = makeGlsl((x) => x);
-const F32 = makeGlsl(Math.fround);
-const sw = (v: V, s: string): V => Array.from(s, (c) => v['xyzw'.indexOf(c)]);
-const rep = (x: number, n: number): V => Array.from({ length: n }, () => x);
-
-// ---- literal transcription of glsl-noise classic/3d.glsl and simplex/3d.glsl ------------------------
-// L: arithmetic of the lattice statements (hashes, gradient selection, normalisation);
-// X: arithmetic of the position statements. GPU = (F32, F32); the mirror's contract = (F32, F64).
-
-function mod289(g: Glsl, x: V, lit: Round): V {
-  return g.sub(x, g.mul(g.floor(g.mul(x, lit(1.0 / 289.0))), 289.0));
-}
-function permute(g: Glsl, x: V, lit: Round): V {
-  return mod289(g, g.mul(g.add(g.mul(x, 34.0), 1.0), x), lit);
-}
-function taylorInvSqrt(g: Glsl, r: V, lit: Round): V {
-  return g.sub(lit(1.79284291400159), g.mul(lit(0.85373472095314), r));
-}
-function fadeRef(g: Glsl, t: V): V {
-  return g.mul(g.mul(g.mul(t, t), t), g.add(g.mul(t, g.sub(g.mul(t, 6.0), 15.0)), 10.0));
-}
-
-function cnoiseRef(P: V, L: Glsl, X: Glsl, lit: Round = Math.fround): number {
-  let Pi0 = X.floor(P); // Integer part for indexing
-  let Pi1 = X.add(Pi0, rep(1.0, 3)); // Integer part + 1
-  Pi0 = mod289(X, Pi0, lit);
-  Pi1 = mod289(X, Pi1, lit);
-  const Pf0 = X.fract(P); // Fractional part for interpolation
-  const Pf1 = X.sub(Pf0, rep(1.0, 3)); // Fractional part - 1.0
-  const ix = [Pi0[0], Pi1[0], Pi0[0], Pi1[0]];
-  const iy = [Pi0[1], Pi0[1], Pi1[1], Pi1[1]];
-  const iz0 = rep(Pi0[2], 4);
-  const iz1 = rep(Pi1[2], 4);
-
-  const ixy = permute(L, L.add(permute(L, ix, lit), iy), lit);
-  const ixy0 = permute(L, L.add(ixy, iz0), lit);
-  const ixy1 = permute(L, L.add(ixy, iz1), lit);
-
-  let gx0 = L.mul(ixy0, lit(1.0 / 7.0));
-  let gy0 = L.sub(L.fract(L.mul(L.floor(gx0), lit(1.0 / 7.0))), 0.5);
-  gx0 = L.fract(gx0);
-  const gz0 = L.sub(L.sub(rep(0.5, 4), L.abs(gx0)), L.abs(gy0));
-  const sz0 = L.step(gz0, rep(0.0, 4));
-  gx0 = L.sub(gx0, L.mul(sz0, L.sub(L.step(0.0, gx0), 0.5)));
-  gy0 = L.sub(gy0, L.mul(sz0, L.sub(L.step(0.0, gy0), 0.5)));
-
-  let gx1 = L.mul(ixy1, lit(1.0 / 7.0));
-  let gy1 = L.sub(L.fract(L.mul(L.floor(gx1), lit(1.0 / 7.0))), 0.5);
-  gx1 = L.fract(gx1);
-  const gz1 = L.sub(L.sub(rep(0.5, 4), L.abs(gx1)), L.abs(gy1));
-  const sz1 = L.step(gz1, rep(0.0, 4));
-  gx1 = L.sub(gx1, L.mul(sz1, L.sub(L.step(0.0, gx1), 0.5)));
-  gy1 = L.sub(gy1, L.mul(sz1, L.sub(L.step(0.0, gy1), 0.5)));
-
-  let g000 = [gx0[0], gy0[0], gz0[0]];
-  let g100 = [gx0[1], gy0[1], gz0[1]];
-  let g010 = [gx0[2], gy0[2], gz0[2]];
-  let g110 = [gx0[3], gy0[3], gz0[3]];
-  let g001 = [gx1[0], gy1[0], gz1[0]];
-  let g101 = [gx1[1], gy1[1], gz1[1]];
-  let g011 = [gx1[2], gy1[2], gz1[2]];
-  let g111 = [gx1[3], gy1[3], gz1[3]];
-
-  const norm0 = taylorInvSqrt(L, [L.dot(g000, g000), L.dot(g010, g010), L.dot(g100, g100), L.dot(g110, g110)], lit);
-  g000 = L.mul(g000, norm0[0]);
-  g010 = L.mul(g010, norm0[1]);
-  g100 = L.mul(g100, norm0[2]);
-  g110 = L.mul(g110, norm0[3]);
-  const norm1 = taylorInvSqrt(L, [L.dot(g001, g001), L.dot(g011, g011), L.dot(g101, g101), L.dot(g111, g111)], lit);
-  g001 = L.mul(g001, norm1[0]);
-  g011 = L.mul(g011, norm1[1]);
-  g101 = L.mul(g101, norm1[2]);
-  g111 = L.mul(g111, norm1[3]);
-
-  const n000 = X.dot(g000, Pf0);
-  const n100 = X.dot(g100, [Pf1[0], Pf0[1], Pf0[2]]);
-  const n010 = X.dot(g010, [Pf0[0], Pf1[1], Pf0[2]]);
-  const n110 = X.dot(g110, [Pf1[0], Pf1[1], Pf0[2]]);
-  const n001 = X.dot(g001, [Pf0[0], Pf0[1], Pf1[2]]);
-  const n101 = X.dot(g101, [Pf1[0], Pf0[1], Pf1[2]]);
-  const n011 = X.dot(g011, [Pf0[0], Pf1[1], Pf1[2]]);
-  const n111 = X.dot(g111, Pf1);
-
-  const fade_xyz = fadeRef(X, Pf0);
-  const n_z = X.mix([n000, n100, n010, n110], [n001, n101, n011, n111], fade_xyz[2]);
-  const n_yz = X.mix(sw(n_z, 'xy'), sw(n_z, 'zw'), fade_xyz[1]);
-  const n_xyz = X.mix(n_yz[0], n_yz[1], fade_xyz[0]);
-  return X.mul(lit(2.2), n_xyz)[0];
-}
-
-function snoiseRef(v: V, L: Glsl, X: Glsl, lit: Round = Math.fround): number {
-  const C = [lit(1.0 / 6.0), lit(1.0 / 3.0)];
-  const D = [0.0, 0.5, 1.0, 2.0];
-
-  // First corner
-  let i = X.floor(X.add(v, X.dot(v, rep(C[1], 3))));
-  const x0 = X.add(X.sub(v, i), X.dot(i, rep(C[0], 3)));
-
-  // Other corners
-  const g = X.step(sw(x0, 'yzx'), sw(x0, 'xyz'));
-  const l = X.sub(1.0, g);
-  const i1 = X.min(sw(g, 'xyz'), sw(l, 'zxy'));
-  const i2 = X.max(sw(g, 'xyz'), sw(l, 'zxy'));
-
-  const x1 = X.add(X.sub(x0, i1), rep(C[0], 3));
-  const x2 = X.add(X.sub(x0, i2), rep(C[1], 3)); // 2.0*C.x = 1/3 = C.y
-  const x3 = X.sub(x0, rep(D[1], 3)); // -1.0+3.0*C.x = -0.5 = -D.y
-
-  // Permutations
-  i = mod289(X, i, lit);
-  const p = permute(
-    L,
-    L.add(
-      L.add(
-        permute(
-          L,
-          L.add(L.add(permute(L, L.add(i[2], [0.0, i1[2], i2[2], 1.0]), lit), i[1]), [0.0, i1[1], i2[1], 1.0]),
-          lit,
-        ),
-        i[0],
-      ),
-      [0.0, i1[0], i2[0], 1.0],
-    ),
-    lit,
-  );
-
-  // Gradients: 7x7 points over a square, mapped onto an octahedron.
-  const n_ = lit(0.142857142857); // 1.0/7.0
-  const ns = L.sub(L.mul(n_, [D[3], D[1], D[2]]), [D[0], D[2], D[0]]);
-
-  const j = L.sub(p, L.mul(49.0, L.floor(L.mul(L.mul(p, ns[2]), ns[2])))); //  mod(p,7*7)
-
-  const x_ = L.floor(L.mul(j, ns[2]));
-  const y_ = L.floor(L.sub(j, L.mul(7.0, x_))); // mod(j,N)
-
-  const x = L.add(L.mul(x_, ns[0]), rep(ns[1], 4));
-  const y = L.add(L.mul(y_, ns[0]), rep(ns[1], 4));
-  const h = L.sub(L.sub(1.0, L.abs(x)), L.abs(y));
-
-  const b0 = [x[0], x[1], y[0], y[1]];
-  const b1 = [x[2], x[3], y[2], y[3]];
-
-  const s0 = L.add(L.mul(L.floor(b0), 2.0), 1.0);
-  const s1 = L.add(L.mul(L.floor(b1), 2.0), 1.0);
-  const sh = L.neg(L.step(h, rep(0.0, 4)));
-
-  const a0 = L.add(sw(b0, 'xzyw'), L.mul(sw(s0, 'xzyw'), sw(sh, 'xxyy')));
-  const a1 = L.add(sw(b1, 'xzyw'), L.mul(sw(s1, 'xzyw'), sw(sh, 'zzww')));
-
-  let p0 = [a0[0], a0[1], h[0]];
-  let p1 = [a0[2], a0[3], h[1]];
-  let p2 = [a1[0], a1[1], h[2]];
-  let p3 = [a1[2], a1[3], h[3]];
-
-  // Normalise gradients
-  const norm = taylorInvSqrt(L, [L.dot(p0, p0), L.dot(p1, p1), L.dot(p2, p2), L.dot(p3, p3)], lit);
-  p0 = L.mul(p0, norm[0]);
-  p1 = L.mul(p1, norm[1]);
-  p2 = L.mul(p2, norm[2]);
-  p3 = L.mul(p3, norm[3]);
-
-  // Mix final noise value
-  let m = X.max(X.sub(lit(0.6), [X.dot(x0, x0), X.dot(x1, x1), X.dot(x2, x2), X.dot(x3, x3)]), 0.0);
-  m = X.mul(m, m);
-  return X.mul(42.0, X.dot(X.mul(m, m), [X.dot(p0, x0), X.dot(p1, x1), X.dot(p2, x2), X.dot(p3, x3)]))[0];
-}
-
-// ---- GLSL source helpers ---------------------------------------------------------------------------
-
-const stripComments = (src: string): string => src.replace(/\/\*[\s\S]*?\*\//g, '').replace(/\/\/[^\n]*/g, '');
-const normalise = (src: string): string => stripComments(src).replace(/\s+/g, '');
-
-/** The text of the function whose signature is `signature` (up to its closing brace). */
-function glslFunction(src: string, signature: string): string {
-  const code = stripComments(src);
-  const start = code.indexOf(signature);
-  if (start < 0) throw new Error(`not found: ${signature}`);
-  let i = code.indexOf('{', start);
-  let depth = 0;
-  for (; i < code.length; i++) {
-    if (code[i] === '{') depth++;
-    else if (code[i] === '}' && --depth === 0) return code.slice(start, i + 1);
-  }
-  throw new Error(`unbalanced braces: ${signature}`);
-}
-
-const REF_CLASSIC = read('node_modules/glsl-noise/classic/3d.glsl');
-const REF_SIMPLEX = read('node_modules/glsl-noise/simplex/3d.glsl');
-const GLSL_FILES = ['common', 'perlin', 'simplex', 'fractal'] as const;
-const GLSL = Object.fromEntries(GLSL_FILES.map((f) => [f, read(`src/shaders/noise/${f}.glsl`)])) as Record<
-  (typeof GLSL_FILES)[number],
-  string
->;
 
 // ---- gradient check helpers ------------------------------------------------------------------------
 
@@ -357,9 +96,10 @@ function gradientError(value: Fn, grad: GradFn, pts: P3[], smooth: (p: P3) => bo
 
 /** True if every octave's cnoise keeps one strict sign over the stencil (turbulence is smooth there). */
 function octavesKeepSign(p: P3, o: FractalOptions): boolean {
+  const { shift, phase } = seedLattice(o.seed ?? 0);
   let f = o.frequency;
   for (let i = 0; i < Math.min(o.octaves, MAX_OCTAVES); i++) {
-    const s = stencil(p).map(([x, y, z]) => Math.sign(cnoise(f * x, f * y, f * z)));
+    const s = stencil(p).map(([x, y, z]) => Math.sign(cnoise(f * x + phase[0], f * y + phase[1], f * z + phase[2], shift)));
     if (s.some((v) => v === 0 || v !== s[0])) return false;
     f *= o.lacunarity;
   }
@@ -563,108 +303,6 @@ describe('CPU mirror = glsl-noise reference', () => {
     expect(errC).toBeGreaterThan(0.1);
     expect(badC).toBeGreaterThan(pts32.length / 20);
     expect(errS).toBeGreaterThan(0.1);
-  });
-});
-
-describe('GLSL chunks are the reference', () => {
-  it('perlin.glsl cnoise body equals glsl-noise classic/3d.glsl cnoise (whitespace/comments ignored)', () => {
-    const ours = normalise(glslFunction(GLSL.perlin, 'float cnoise(vec3 P)'));
-    const ref = normalise(glslFunction(REF_CLASSIC, 'float cnoise(vec3 P)'));
-    expect(ref.length).toBeGreaterThan(1500);
-    expect(ours).toBe(ref);
-  });
-
-  it('simplex.glsl snoise body equals glsl-noise simplex/3d.glsl snoise', () => {
-    const ours = normalise(glslFunction(GLSL.simplex, 'float snoise(vec3 v)'));
-    const ref = normalise(glslFunction(REF_SIMPLEX, 'float snoise(vec3 v)'));
-    expect(ref.length).toBeGreaterThan(1000);
-    expect(ours).toBe(ref);
-  });
-
-  it('common.glsl helpers equal the reference helpers', () => {
-    for (const sig of [
-      'vec3 mod289(vec3 x)',
-      'vec4 mod289(vec4 x)',
-      'vec4 permute(vec4 x)',
-      'vec4 taylorInvSqrt(vec4 r)',
-      'vec3 fade(vec3 t)',
-    ]) {
-      expect(normalise(glslFunction(GLSL.common, sig)), sig).toBe(normalise(glslFunction(REF_CLASSIC, sig)));
-    }
-    // simplex/3d.glsl's copies are the same functions
-    for (const sig of ['vec4 permute(vec4 x)', 'vec4 taylorInvSqrt(vec4 r)', 'vec3 mod289(vec3 x)']) {
-      expect(normalise(glslFunction(REF_SIMPLEX, sig)), sig).toBe(normalise(glslFunction(REF_CLASSIC, sig)));
-    }
-  });
-
-  it('cnoiseGrad / snoiseGrad compute their value with the reference statements', () => {
-    const cBody = normalise(glslFunction(GLSL.perlin, 'float cnoise(vec3 P)'));
-    const cGrad = normalise(glslFunction(GLSL.perlin, 'vec4 cnoiseGrad(vec3 P)'));
-    const cPrefix = cBody.slice('floatcnoise(vec3P)'.length, cBody.indexOf('return2.2*n_xyz;'));
-    expect(cGrad.startsWith(`vec4cnoiseGrad(vec3P)${cPrefix}`)).toBe(true);
-    expect(cGrad.endsWith('return2.2*vec4(n_xyz,gradient);}')).toBe(true);
-
-    const sBody = normalise(glslFunction(GLSL.simplex, 'float snoise(vec3 v)'));
-    const sGrad = normalise(glslFunction(GLSL.simplex, 'vec4 snoiseGrad(vec3 v)'));
-    const sPrefix = sBody.slice('floatsnoise(vec3v)'.length, sBody.indexOf('vec4m=max('));
-    expect(sGrad.startsWith(`vec4snoiseGrad(vec3v)${sPrefix}`)).toBe(true);
-    expect(sGrad).toContain('vec4m0=max(0.6-vec4(dot(x0,x0),dot(x1,x1),dot(x2,x2),dot(x3,x3)),0.0);');
-    expect(sGrad.endsWith('return42.0*vec4(dot(m4,pdotx),gradient);}')).toBe(true);
-  });
-});
-
-describe('GLSL chunks: structure and API', () => {
-  it('are guarded, function-only, ASCII, and their includes resolve', () => {
-    for (const name of GLSL_FILES) {
-      const src = GLSL[name];
-      const guard = `NOISE_${name.toUpperCase()}_GLSL`;
-      expect(src.startsWith(`// noise/${name}.glsl`), name).toBe(true);
-      expect(src).toMatch(new RegExp(`#ifndef ${guard}\\n#define ${guard}\\n`));
-      expect(src.trimEnd().endsWith(`#endif // ${guard}`), name).toBe(true);
-      expect(/^[\x09\x0a\x20-\x7e]*$/.test(src), `${name}: ASCII only`).toBe(true);
-      const code = stripComments(src);
-      expect(code, name).not.toMatch(/#version|\bprecision\b|\buniform\b|^\s*(in|out)\s/m);
-      for (const [, inc] of code.matchAll(/#include "([^"]+)"/g)) expect(existsSync(resolve(SHADERS, inc)), inc).toBe(true);
-      // code before the guard: only comments
-      expect(code.slice(0, code.indexOf('#ifndef')).trim(), name).toBe('');
-    }
-  });
-
-  it('declare the documented signatures', () => {
-    const F = 'float frequency, float amplitude, float persistence, float lacunarity, int octaves';
-    const M = 'vec3 axis, float k, float s';
-    const expected: [keyof typeof GLSL, string][] = [
-      ['common', 'vec3 fadeDerivative(vec3 t)'],
-      ['perlin', 'float cnoise(vec3 P)'],
-      ['perlin', 'vec4 cnoiseGrad(vec3 P)'],
-      ['simplex', 'float snoise(vec3 v)'],
-      ['simplex', 'vec4 snoiseGrad(vec3 v)'],
-      ['fractal', 'float octaveWeight(float frequency, float footprint)'],
-      ['fractal', `float fbm(vec3 p, ${F})`],
-      ['fractal', `float turbulence(vec3 p, ${F})`],
-      ['fractal', `float marble(vec3 p, ${F}, ${M})`],
-      ['fractal', `vec4 fbmGrad(vec3 p, ${F})`],
-      ['fractal', `vec4 turbulenceGrad(vec3 p, ${F})`],
-      ['fractal', `vec4 marbleGrad(vec3 p, ${F}, ${M})`],
-      ['fractal', `float fbmBL(vec3 p, ${F}, float footprint)`],
-      ['fractal', `float turbulenceBL(vec3 p, ${F}, float footprint)`],
-      ['fractal', `float marbleBL(vec3 p, ${F}, ${M}, float footprint)`],
-      ['fractal', `vec4 fbmGradBL(vec3 p, ${F}, float footprint)`],
-      ['fractal', `vec4 turbulenceGradBL(vec3 p, ${F}, float footprint)`],
-      ['fractal', `vec4 marbleGradBL(vec3 p, ${F}, ${M}, float footprint)`],
-    ];
-    for (const [file, sig] of expected) {
-      const flat = stripComments(GLSL[file]).replace(/\s+/g, ' ').replace(/\( /g, '(');
-      expect(flat, sig).toContain(`${sig} {`);
-    }
-  });
-
-  it('share their constants with the TS mirror', () => {
-    const code = stripComments(GLSL.fractal);
-    expect(code).toContain(`#define NOISE_MAX_OCTAVES ${MAX_OCTAVES}`);
-    expect(code).toContain(`return 1.0 - smoothstep(${BAND_LIMIT_START}, ${BAND_LIMIT_END}, frequency * footprint);`);
-    expect(code.match(/for \(int i = 0; i < NOISE_MAX_OCTAVES; \+\+i\) \{\n\s*if \(i >= octaves\) break;/g)?.length).toBe(8);
-    expect(stripComments(GLSL.common)).toContain('return 30.0 * t * t * (t * (t - 2.0) + 1.0);');
   });
 });
 
@@ -899,5 +537,135 @@ describe('band-limiting', () => {
       expect(fbmGradBL(x, y, z, o, 1)).toEqual([0, 0, 0, 0]);
       expect(marbleBL(x, y, z, o, THESIS_MARBLE, 1)).toBeCloseTo(Math.abs(Math.sin(x)), 15);
     }
+  });
+});
+
+describe('seed: a lattice shift inside the hash and a sub-cell phase', () => {
+  const T = THESIS_TURBULENCE;
+
+  it('seedLattice: none for seed 0; whole cells in [0, 289) and a phase in [1/4, 3/4); distinct for seeds 0..20000', () => {
+    expect(seedLattice(0)).toEqual({ shift: [0, 0, 0], phase: [0, 0, 0] });
+    expect(seedLattice(-3)).toEqual(seedLattice(0));
+    const seen = new Set<string>();
+    for (let s = 0; s <= 20_000; s++) {
+      const { shift, phase } = seedLattice(s);
+      for (const c of shift) expect(Number.isInteger(c) && c >= 0 && c < 289, `seed ${s}: ${shift}`).toBe(true);
+      if (s > 0) for (const c of phase) expect(c >= 0.25 && c < 0.75 && Number.isInteger(c * 4096), `seed ${s}: ${phase}`).toBe(true);
+      seen.add(shift.join());
+    }
+    expect(seen.size).toBe(20_001); // the whole-cell shift alone tells the seeds apart
+    expect(seedLattice(1).shift).not.toEqual(seedLattice(290).shift); // not periodic in 289
+  });
+
+  it('cnoise(p, k) = cnoise(p + k): the shift is a translation by whole cells (period 289)', () => {
+    for (const s of [1, 7, 999]) {
+      const k = seedLattice(s).shift;
+      for (const [x, y, z] of randomPoints(500, 60 + s, -5, 5)) {
+        const shifted = cnoiseGrad(x, y, z, k);
+        const moved = cnoiseGrad(x + k[0], y + k[1], z + k[2]);
+        for (let c = 0; c < 4; c++) expect(shifted[c]).toBeCloseTo(moved[c], 9);
+      }
+    }
+  });
+
+  it('seed 0 (or none) is the unshifted lattice exactly; another seed changes every fractal', () => {
+    for (const [x, y, z] of randomPoints(300, 61, -1, 1)) {
+      expect(fbm(x, y, z, { ...T, seed: 0 })).toBe(fbm(x, y, z, T));
+      expect(octaveSumsGrad(x, y, z, { ...T, seed: 0 }, 0.01)).toEqual(octaveSumsGrad(x, y, z, T, 0.01));
+      expect(cnoise(x, y, z, [0, 0, 0])).toBe(cnoise(x, y, z));
+    }
+    const [x, y, z] = [0.31, -0.22, 0.57];
+    expect(fbm(x, y, z, { ...T, seed: 999 })).not.toBe(fbm(x, y, z, T));
+    expect(turbulence(x, y, z, { ...T, seed: 1 })).not.toBe(turbulence(x, y, z, T));
+  });
+
+  it('the phase moves the points where every octave is 0: turbulence vanishes on the coarse lattice for seed 0 only', () => {
+    // With lacunarity 2 the points m / frequency are lattice points of every octave.
+    for (let k = 0; k < 200; k++) {
+      const [x, y, z] = [k % 7, (3 * k) % 11, (5 * k) % 13].map((m) => (m - 5) / T.frequency);
+      expect(turbulence(x, y, z, T)).toBe(0);
+      for (const seed of [1, 999]) expect(turbulence(x, y, z, { ...T, seed })).toBeGreaterThan(1e-3);
+    }
+  });
+
+  it('seeds 0, 1 and 999 give unrelated patterns with the same statistics (mean, variance)', () => {
+    const pts = randomPoints(20_000, 62, -4, 4);
+    const stats = (v: number[]): { mean: number; variance: number } => {
+      const mean = v.reduce((a, b) => a + b, 0) / v.length;
+      return { mean, variance: v.reduce((a, b) => a + (b - mean) ** 2, 0) / v.length };
+    };
+    const correlation = (a: number[], b: number[]): number => {
+      const sa = stats(a);
+      const sb = stats(b);
+      let c = 0;
+      for (let i = 0; i < a.length; i++) c += (a[i] - sa.mean) * (b[i] - sb.mean);
+      return c / a.length / Math.sqrt(sa.variance * sb.variance);
+    };
+    for (const k of [0, 1] as const) {
+      const name = k === 0 ? 'fbm' : 'turbulence';
+      const field = (seed: number): number[] => pts.map(([x, y, z]) => octaveSums(x, y, z, { ...T, seed })[k]);
+      const [f0, f1, f999] = [field(0), field(1), field(999)];
+      const [s0, s1, s999] = [stats(f0), stats(f1), stats(f999)];
+      for (const s of [s1, s999]) {
+        expect(Math.abs(s.mean - s0.mean), `${name} mean`).toBeLessThan(0.01);
+        expect(s.variance / s0.variance, `${name} variance ratio`).toBeGreaterThan(0.9);
+        expect(s.variance / s0.variance, `${name} variance ratio`).toBeLessThan(1.1);
+      }
+      expect(s0.variance).toBeGreaterThan(0.005);
+      for (const [a, b, pair] of [[f0, f1, '0/1'], [f0, f999, '0/999'], [f1, f999, '1/999']] as const) {
+        expect(Math.abs(correlation(a, b)), `${name} correlation of seeds ${pair}`).toBeLessThan(0.05);
+      }
+      // The measure can fail: a pattern correlates with itself moved by a tenth of a cell.
+      const nudged = pts.map(([x, y, z]) => octaveSums(x + 0.025, y, z, T)[k]);
+      expect(correlation(f0, nudged)).toBeGreaterThan(0.5);
+    }
+  });
+
+  it('a seeded fractal is the octave sum on the moved lattice; its gradient is that sum\'s central difference', () => {
+    // The definition, in float64: fbm_seed(p) = Σ a_i cnoise(f_i p + phase, shift). The mirror
+    // rounds f_i p + phase to float32 like the GPU, which only adds noise of ~1e-7 (too coarse
+    // for central differences at h = 1e-4), so the gradient is checked against the definition.
+    const o = { ...OTHER_FRACTAL, seed: 999 };
+    const { shift, phase } = seedLattice(999);
+    const definition = (x: number, y: number, z: number, absolute: boolean): number => {
+      let sum = 0;
+      for (let i = 0, f = o.frequency, a = o.amplitude; i < o.octaves; i++, f *= o.lacunarity, a *= o.persistence) {
+        const n = cnoise(f * x + phase[0], f * y + phase[1], f * z + phase[2], shift);
+        sum += a * (absolute ? Math.abs(n) : n);
+      }
+      return sum;
+    };
+    const pts = randomPoints(500, 63, -2, 2);
+    let rounding = 0;
+    for (const [x, y, z] of pts) rounding = Math.max(rounding, Math.abs(fbm(x, y, z, o) - definition(x, y, z, false)));
+    expect(rounding).toBeGreaterThan(0); // the float32 rounding is there ...
+    expect(rounding).toBeLessThan(1e-5); // ... and small
+    const r1 = gradientError((x, y, z) => definition(x, y, z, false), (x, y, z) => fbmGrad(x, y, z, o), pts);
+    const r2 = gradientError(
+      (x, y, z) => definition(x, y, z, true),
+      (x, y, z) => turbulenceGrad(x, y, z, o),
+      pts,
+      (q) => octavesKeepSign(q, o),
+    );
+    expect(r1.compared).toBe(500);
+    expect(r2.compared).toBeGreaterThan(300);
+    for (const r of [r1, r2]) expect(r.maxError).toBeLessThan(1e-3);
+  });
+
+  it('why not an offset of p: in float32, p + 999·(17.31, −29.17, 41.73) leaves 4 cell fractions at frequency 64', () => {
+    // The GPU's view: the octave's cell coordinate in float32; fract of it is what the noise
+    // interpolates with. The old offset quantises it; the lattice (shift + phase) keeps it.
+    const offset = f32(999 * f32(41.73));
+    const phase = seedLattice(999).phase[2];
+    const oldFractions = new Set<number>();
+    const newFractions = new Set<number>();
+    for (const [x] of randomPoints(1000, 64, -1, 1, true)) {
+      const q = f32(64 * f32(x + offset));
+      oldFractions.add(q - Math.floor(q));
+      const p = f32(f32(64 * x) + phase);
+      newFractions.add(p - Math.floor(p));
+    }
+    expect(oldFractions.size).toBeLessThanOrEqual(4);
+    expect(newFractions.size).toBeGreaterThan(990);
   });
 });
