@@ -1,8 +1,11 @@
 // Noise parity on the GPU (WebGL2; SwiftShader in CI):
-//   1. our cnoise / snoise (src/shaders/noise/*.glsl) against the glsl-noise reference files
+//   1. our cnoise (src/shaders/noise/perlin.glsl, unshifted lattice) and snoise (test-only,
+//      tests/glsl/noise/simplex.glsl) against the glsl-noise reference files
 //      (node_modules/glsl-noise/classic/3d.glsl, simplex/3d.glsl), each compiled as-is into its
 //      own program, at the same float32 points;
-//   2. every GLSL noise function against its CPU mirror in src/math/noise.ts;
+//   2. every GLSL noise function against its CPU mirror in src/math/noise.ts, including the
+//      app's field at frequency 64 with 8 octaves for seeds 0 and 999 (the seed moves the
+//      lattice, not p, so both meet one tolerance; the old offset of p is shown to fail it);
 //   3. that the harness can fail: a deliberately different function is reported as different.
 // Points: three 64×64 RGBA32F textures (one texel per point); results come back through an
 // RGBA32F framebuffer with readPixels(FLOAT). The app is not involved (about:blank, own canvas).
@@ -12,6 +15,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import * as N from '../../src/math/noise';
+import { PARAMS } from '../../src/params/schema';
 import { compare, evalFragment, evaluateOnGpu, loadShaderSources, range, repoRoot, type Stats } from './gpu-eval';
 
 const f32 = Math.fround;
@@ -66,7 +70,8 @@ function pointSet(name: string, seed: number, r: number, nRandom: number, cell: 
 const WIDE = pointSet('[-50,50]^3', 1, 50, 2048, 1, true); // reference parity
 const MID = pointSet('[-10,10]^3', 2, 10, 3072, 1, true); // cnoise / snoise mirror
 const SMALL = pointSet('[-1,1]^3', 3, 1, 3072, 1 / 32, false); // fractals; 1/32 = cell of octave 4 at frequency 4
-const SETS = [WIDE, MID, SMALL];
+const UNIT = pointSet('[-1,1]^3 random', 4, 1, COUNT, 1, false); // the high-frequency field
+const SETS = [WIDE, MID, SMALL, UNIT];
 const ALL = range(0, COUNT);
 
 // ---- what is evaluated -----------------------------------------------------------------------
@@ -81,8 +86,11 @@ const M2 = { axis: [f32(0.48), f32(0.6), f32(0.64)] as const, k: 3, s: 2 };
 const M2_GLSL = 'vec3(0.48, 0.6, 0.64), 3.0, 2.0';
 const FOOTPRINT = f32(0.011); // octave weights 1, 1, 1, 0.41 (f·footprint = 0.044 … 0.352)
 const FP_GLSL = '0.011';
-/** NoiseParams of noise/field.glsl: thesis octaves, marble axis x, k 1, s 1. */
-const FIELD_GLSL = 'NoiseParams(4.0, 0.5, 0.5, 2.0, vec3(1.0, 0.0, 0.0), 1.0, 1.0)';
+/** NoiseParams of noise/field.glsl: thesis octaves, marble axis x, k 1, s 1, seed 0. */
+const FIELD_GLSL = 'NoiseParams(4.0, 0.5, 0.5, 2.0, vec3(1.0, 0.0, 0.0), 1.0, 1.0, 0)';
+/** A lattice shift of cnoise (seed 1's). */
+const SHIFT = N.seedLattice(1).shift;
+const SHIFT_GLSL = `vec3(${SHIFT.map((c) => c.toFixed(1)).join(', ')})`;
 
 type Cpu = (x: number, y: number, z: number) => ArrayLike<number>;
 type Filter = (x: number, y: number, z: number) => boolean;
@@ -111,8 +119,11 @@ const v1 = (f: (x: number, y: number, z: number) => number): Cpu => (x, y, z) =>
 const turbulenceKink = (o: N.FractalOptions): { why: string; at: Filter } => ({
   why: 'some |cnoise(f_i p)| < 1e-5 (kink of |n|)',
   at: (x, y, z) => {
+    const { shift, phase } = N.seedLattice(o.seed ?? 0);
     let f = o.frequency;
-    for (let i = 0; i < o.octaves; i++, f *= o.lacunarity) if (Math.abs(N.cnoise(f * x, f * y, f * z)) < 1e-5) return true;
+    for (let i = 0; i < o.octaves; i++, f *= o.lacunarity) {
+      if (Math.abs(N.cnoise(f * x + phase[0], f * y + phase[1], f * z + phase[2], shift)) < 1e-5) return true;
+    }
     return false;
   },
 });
@@ -130,9 +141,10 @@ const marbleKink = (o: N.FractalOptions, m: N.MarbleOptions, footprint = 0): { w
 // octaves, fbm / turbulence / fbmGradBL / turbulenceBL), so 1.5e-6.
 const FRACTAL_VALUE = 1.5e-6;
 const MIRROR: MirrorCheck[] = [
-  { name: 'cnoise', glsl: 'vec4(cnoise(p), 0.0, 0.0, 0.0)', cpu: v1(N.cnoise), comps: 1, set: MID, tol: [5e-6, 0], metric: 'abs' },
-  { name: 'cnoise [-50,50]', glsl: 'vec4(cnoise(p), 0.0, 0.0, 0.0)', cpu: v1(N.cnoise), comps: 1, set: WIDE, tol: [5e-6, 0], metric: 'abs' },
-  { name: 'cnoiseGrad', glsl: 'cnoiseGrad(p)', cpu: N.cnoiseGrad, comps: 4, set: MID, tol: [5e-6, 5e-6], metric: 'abs' },
+  { name: 'cnoise', glsl: 'vec4(cnoise(p, vec3(0.0)), 0.0, 0.0, 0.0)', cpu: v1(N.cnoise), comps: 1, set: MID, tol: [5e-6, 0], metric: 'abs' },
+  { name: 'cnoise [-50,50]', glsl: 'vec4(cnoise(p, vec3(0.0)), 0.0, 0.0, 0.0)', cpu: v1(N.cnoise), comps: 1, set: WIDE, tol: [5e-6, 0], metric: 'abs' },
+  { name: 'cnoiseGrad', glsl: 'cnoiseGrad(p, vec3(0.0))', cpu: (x, y, z) => N.cnoiseGrad(x, y, z), comps: 4, set: MID, tol: [5e-6, 5e-6], metric: 'abs' },
+  { name: `cnoiseGrad (shift ${SHIFT})`, glsl: `cnoiseGrad(p, ${SHIFT_GLSL})`, cpu: (x, y, z) => N.cnoiseGrad(x, y, z, SHIFT), comps: 4, set: MID, tol: [5e-6, 5e-6], metric: 'abs' },
   // Simplex on random points only. At (near-)ties of the simplex lattice (integer points, points
   // on simplex faces) the mirror's float64 skew picks another simplex than the GPU's float32 one
   // and the noise is discontinuous there (up to ~1.5 at exact ties, where the reference's i1/i2
@@ -159,15 +171,61 @@ const MIRROR: MirrorCheck[] = [
   { name: 'noiseFieldValue.fbm (no band limit)', glsl: `vec4(noiseFieldValue(p, ${FIELD_GLSL}, 0.0).fbm.x, 0.0, 0.0, 0.0)`, cpu: v1((x, y, z) => N.fbm(x, y, z, T)), comps: 1, set: SMALL, tol: [FRACTAL_VALUE, 0], metric: 'abs' },
 ];
 
+// ---- the app's field at high frequency, seed 0 against seed 999 ------------------------------
+// noise/field.glsl compiled with NOISE_OCTAVES 8, frequency 64 (octave frequencies 64 … 8192),
+// lacunarity 2, no band limit, at uniformly random points of [-1, 1]^3 (the normalised model). The seed moves the lattice, so
+// seed 999 must meet the tolerance of seed 0 on value and gradient; the old offset of p,
+// p + 999 · (17.31, −29.17, 41.73), is evaluated too and must fail it.
+const HF: N.FractalOptions = { frequency: 64, amplitude: 0.5, persistence: 0.5, lacunarity: 2, octaves: 8 };
+const HF_SEEDS = [0, 999] as const;
+const OLD_SEED_OFFSET = [17.31, -29.17, 41.73].map((c) => 999 * f32(c));
+const hfParams = (seed: number): string => `NoiseParams(64.0, 0.5, 0.5, 2.0, vec3(1.0, 0.0, 0.0), 1.0, 1.0, ${seed})`;
+const hfField = (x: number, y: number, z: number, seed: number): N.OctaveSums => N.octaveSumsGrad(x, y, z, { ...HF, seed });
+// One tolerance for both seeds: relative (scaled) errors, since the gradients reach ~10^3 at
+// these frequencies. Measured on SwiftShader (seed 0 / seed 999): fbm value 6.9e-7 / 5.4e-7,
+// gradient 8.8e-5 / 9.2e-5; turbulence 7.5e-7 / 5.8e-7, 1.1e-4 / 1.3e-4; marble 1.9e-4 / 1.9e-4
+// (the GPU's sin), 2.3e-4 / 2.1e-4. The old offset of p: fbm value 0.28, gradient 291.
+const HF_TOL = {
+  fbm: [FRACTAL_VALUE, 2e-4],
+  turbulence: [FRACTAL_VALUE, 2e-4],
+  marble: [2e-4, 3e-4],
+} as const satisfies Record<string, readonly [number, number]>;
+const HF_CHECKS: MirrorCheck[] = HF_SEEDS.flatMap((seed): MirrorCheck[] => [
+  { name: `field fbm f=64 x8 seed ${seed}`, glsl: `noiseField(p, ${hfParams(seed)}, 0.0).fbm`, cpu: (x, y, z) => hfField(x, y, z, seed).fbm, comps: 4, set: UNIT, tol: HF_TOL.fbm, metric: 'scaled' },
+  { name: `field turbulence f=64 x8 seed ${seed}`, glsl: `noiseField(p, ${hfParams(seed)}, 0.0).turbulence`, cpu: (x, y, z) => hfField(x, y, z, seed).turbulence, comps: 4, set: UNIT, exclude: turbulenceKink({ ...HF, seed }), tol: HF_TOL.turbulence, metric: 'scaled' },
+  { name: `field marble f=64 x8 seed ${seed}`, glsl: `noiseField(p, ${hfParams(seed)}, 0.0).marble`, cpu: (x, y, z) => N.marbleGradient(hfField(x, y, z, seed).fbm, x, y, z, M1), comps: 4, set: UNIT, exclude: marbleKink({ ...HF, seed }, M1), tol: HF_TOL.marble, metric: 'scaled' },
+]);
+/** The old seed formula on the GPU against its own float64 mirror: must fail HF_TOL.fbm. */
+const OLD_SEED = {
+  glsl: `noiseField(p + float(999) * vec3(17.31, -29.17, 41.73), ${hfParams(0)}, 0.0).fbm`,
+  cpu: (x: number, y: number, z: number): N.NoiseGrad => hfField(x + OLD_SEED_OFFSET[0], y + OLD_SEED_OFFSET[1], z + OLD_SEED_OFFSET[2], 0).fbm,
+};
+const FIELD8_MODES = [...HF_CHECKS.map((c) => c.glsl), OLD_SEED.glsl];
+
 // Extra modes of our program, after the MIRROR ones.
 const EXTRA = {
-  cnoise: 'vec4(cnoise(p), 0.0, 0.0, 0.0)',
+  cnoise: 'vec4(cnoise(p, vec3(0.0)), 0.0, 0.0, 0.0)',
   snoise: 'vec4(snoise(p), 0.0, 0.0, 0.0)',
-  shifted: 'vec4(cnoise(p + vec3(0.5)), 0.0, 0.0, 0.0)', // deliberately different
+  shifted: 'vec4(cnoise(p + vec3(0.5), vec3(0.0)), 0.0, 0.0, 0.0)', // deliberately different
   fbmGrad: `fbmGrad(p, ${T_GLSL})`,
 };
 const OUR_MODES = [...MIRROR.map((c) => c.glsl), ...Object.values(EXTRA)];
 const extraMode = (k: keyof typeof EXTRA): number => MIRROR.length + Object.keys(EXTRA).indexOf(k);
+
+// noise/field.glsl's fieldFractal may compare `kind` with the named constants of the fractal
+// enums (FRACTAL_TURBULENCE, FRACTAL_FBM, FRACTAL_MARBLE: the option's index), which the app's
+// program cache prepends to every program. These programs are built here, so they get the same
+// constants from the schema, each guarded in case a chunk defines it too.
+const FRACTAL_ENUM = PARAMS.find((d) => d.id === 'dirtFractal');
+if (FRACTAL_ENUM?.type !== 'enum') throw new Error('dirtFractal: not an enum parameter');
+const ENUM_CONSTANTS_GLSL = FRACTAL_ENUM.options
+  .map((o) => `FRACTAL_${o.value.toUpperCase().replace(/[^A-Z0-9]/g, '_')}`)
+  .map((name, i) => `#ifndef ${name}\n#define ${name} ${i}\n#endif`)
+  .join('\n');
+const TEST_CHUNKS = {
+  'test/enum-constants.glsl': ENUM_CONSTANTS_GLSL,
+  'test/noise-octaves-8.glsl': '#define NOISE_OCTAVES 8',
+};
 
 // ---- one GPU run for the whole file ----------------------------------------------------------
 
@@ -175,8 +233,8 @@ let page: Page;
 let renderer = '';
 let gpuMs = 0;
 
-type ProgramName = 'ours' | 'classic' | 'simplex';
-const PROGRAMS: readonly ProgramName[] = ['ours', 'classic', 'simplex'];
+type ProgramName = 'ours' | 'field8' | 'classic' | 'simplex';
+const PROGRAMS: readonly ProgramName[] = ['ours', 'field8', 'classic', 'simplex'];
 // What is drawn: each mirror check on its point set, cnoise / snoise on every set (reference
 // parity), the deliberately different function on WIDE, fbmGrad on SMALL (band-limit check).
 const JOBS: Record<ProgramName, [mode: number, set: number][]> = {
@@ -186,6 +244,7 @@ const JOBS: Record<ProgramName, [mode: number, set: number][]> = {
     [extraMode('shifted'), SETS.indexOf(WIDE)],
     [extraMode('fbmGrad'), SETS.indexOf(SMALL)],
   ],
+  field8: FIELD8_MODES.map((_, m): [number, number] => [m, SETS.indexOf(UNIT)]),
   classic: SETS.map((_, k): [number, number] => [0, k]),
   simplex: SETS.map((_, k): [number, number] => [0, k]),
 };
@@ -206,8 +265,12 @@ test.beforeAll(async ({ browser }) => {
   const sources = loadShaderSources();
   const glslNoise = (f: string): string => readFileSync(join(repoRoot, 'node_modules', 'glsl-noise', f), 'utf8');
   const oursFs = evalFragment(
-    { includes: ['noise/common.glsl', 'noise/perlin.glsl', 'noise/simplex.glsl', 'noise/fractal.glsl', 'noise/field.glsl'], modes: OUR_MODES },
-    sources,
+    { includes: ['test/enum-constants.glsl', 'noise/simplex.glsl', 'noise/fractal-variants.glsl', 'noise/field.glsl'], modes: OUR_MODES },
+    { ...sources, ...TEST_CHUNKS },
+  );
+  const field8Fs = evalFragment(
+    { includes: ['test/enum-constants.glsl', 'test/noise-octaves-8.glsl', 'noise/field.glsl'], modes: FIELD8_MODES },
+    { ...sources, ...TEST_CHUNKS },
   );
   // The reference files as they are, each in its own program (they define mod289 etc. too).
   const classicFs = evalFragment(
@@ -223,6 +286,7 @@ test.beforeAll(async ({ browser }) => {
   const res = await evaluateOnGpu(page, {
     programs: [
       { name: 'ours', fragment: oursFs, jobs: JOBS.ours },
+      { name: 'field, 8 octaves', fragment: field8Fs, jobs: JOBS.field8 },
       { name: 'glsl-noise classic/3d.glsl', fragment: classicFs, jobs: JOBS.classic },
       { name: 'glsl-noise simplex/3d.glsl', fragment: simplexFs, jobs: JOBS.simplex },
     ],
@@ -253,6 +317,9 @@ for (const [name, mode, ref] of [
       console.log(`${name} on ${s.name}: ${st.points} points, max |diff| ${fmt(st.maxAbs[0])}${st.identical ? ' (bit-identical)' : ''}`);
       expect(st.points).toBeGreaterThanOrEqual(4096);
       expect(st.maxAbs[0], `max |diff| on ${s.name}, worst at ${at(s, st.worst)}`).toBeLessThanOrEqual(1e-5);
+      // cnoise on the unshifted lattice (seed 0) is the reference statement for statement, so on
+      // one GPU it is the same float32 function.
+      if (mode === 'cnoise') expect(st.identical, `cnoise(p, vec3(0.0)) bit-identical to glsl-noise on ${s.name}`).toBe(true);
     }
   });
 }
@@ -265,36 +332,47 @@ const describe = (c: MirrorCheck, st: Stats, excluded: number): string => {
   const pts = `${st.points} pts${c.subset ? ` (${c.subset})` : ''}${excluded ? `, ${excluded} at kinks left out` : ''}`;
   return `${c.name.padEnd(42)} ${c.set.name.padEnd(11)} ${pts.padEnd(36)} ${c.metric.padEnd(6)} value ${fmt(err[0]).padEnd(8)}${c.comps === 4 ? ` gradient ${fmt(maxOf(err, 1))}` : ''}`;
 };
-for (const [m, c] of MIRROR.entries()) {
-  test(`CPU mirror: ${c.name}`, () => {
-    const s = c.set;
-    const candidates = c.subset ? s[c.subset] : ALL;
-    const indices = c.exclude ? candidates.filter((i) => !c.exclude!.at(...at(s, i))) : candidates;
-    const st = compare(gpu('ours', m, s), (i) => c.cpu(...at(s, i)), indices, c.comps);
-    const line = describe(c, st, candidates.length - indices.length);
-    report.push(line);
-    console.log(line);
-    const err = c.metric === 'abs' ? st.maxAbs : st.maxScaled;
-    const where = `worst at p = (${at(s, st.worst).join(', ')})`;
-    // A guard against a filter that leaves out everything. The thesis turbulence loses the most,
-    // 165 of 4096 (measured), almost all among SMALL's near-lattice points, where an octave's n ≈ 0.
-    expect(candidates.length - indices.length, `points left out: ${c.exclude?.why}`).toBeLessThan(candidates.length / 10);
-    expect(err[0], `${c.name} value, ${where}`).toBeLessThanOrEqual(c.tol[0]);
-    if (c.comps === 4) expect(maxOf(err, 1), `${c.name} gradient, ${where}`).toBeLessThanOrEqual(c.tol[1]);
-    if (c.subset === 'random') {
-      // Not asserted (see MIRROR): the same comparison at the near-lattice points of the set.
-      const g = gpu('ours', m, s);
-      const near = compare(g, (i) => c.cpu(...at(s, i)), s.lattice, c.comps);
-      const over = s.lattice.filter((i) => {
-        const st1 = compare(g, (j) => c.cpu(...at(s, j)), [i], c.comps);
-        return st1.maxAbs[0] > c.tol[0] || maxOf(st1.maxAbs, 1) > c.tol[1];
-      }).length;
-      const note = `  (not asserted) ${c.name} at ${near.points} near-lattice points: value ${fmt(near.maxAbs[0])}${c.comps === 4 ? `, gradient ${fmt(maxOf(near.maxAbs, 1))}` : ''}; ${over} points over tolerance`;
-      report.push(note);
-      console.log(note);
-    }
-  });
+for (const [program, checks] of [['ours', MIRROR], ['field8', HF_CHECKS]] as const) {
+  for (const [m, c] of checks.entries()) {
+    test(`CPU mirror: ${c.name}`, () => {
+      const s = c.set;
+      const candidates = c.subset ? s[c.subset] : ALL;
+      const indices = c.exclude ? candidates.filter((i) => !c.exclude!.at(...at(s, i))) : candidates;
+      const st = compare(gpu(program, m, s), (i) => c.cpu(...at(s, i)), indices, c.comps);
+      const line = describe(c, st, candidates.length - indices.length);
+      report.push(line);
+      console.log(line);
+      const err = c.metric === 'abs' ? st.maxAbs : st.maxScaled;
+      const where = `worst at p = (${at(s, st.worst).join(', ')})`;
+      // A guard against a filter that leaves out everything. The thesis turbulence loses the most,
+      // 165 of 4096 (measured), almost all among SMALL's near-lattice points, where an octave's n ≈ 0.
+      expect(candidates.length - indices.length, `points left out: ${c.exclude?.why}`).toBeLessThan(candidates.length / 10);
+      expect(err[0], `${c.name} value, ${where}`).toBeLessThanOrEqual(c.tol[0]);
+      if (c.comps === 4) expect(maxOf(err, 1), `${c.name} gradient, ${where}`).toBeLessThanOrEqual(c.tol[1]);
+      if (c.subset === 'random') {
+        // Not asserted (see MIRROR): the same comparison at the near-lattice points of the set.
+        const g = gpu(program, m, s);
+        const near = compare(g, (i) => c.cpu(...at(s, i)), s.lattice, c.comps);
+        const over = s.lattice.filter((i) => {
+          const st1 = compare(g, (j) => c.cpu(...at(s, j)), [i], c.comps);
+          return st1.maxAbs[0] > c.tol[0] || maxOf(st1.maxAbs, 1) > c.tol[1];
+        }).length;
+        const note = `  (not asserted) ${c.name} at ${near.points} near-lattice points: value ${fmt(near.maxAbs[0])}${c.comps === 4 ? `, gradient ${fmt(maxOf(near.maxAbs, 1))}` : ''}; ${over} points over tolerance`;
+        report.push(note);
+        console.log(note);
+      }
+    });
+  }
 }
+
+test('the old seed formula, an offset of p, fails the high-frequency tolerance that seed 999 meets', () => {
+  const st = compare(gpu('field8', HF_CHECKS.length, UNIT), (i) => OLD_SEED.cpu(...at(UNIT, i)), ALL, 4);
+  const line = `old seed offset p + 999·(17.31, −29.17, 41.73), field fbm f=64 x8: scaled value ${fmt(st.maxScaled[0])} gradient ${fmt(maxOf(st.maxScaled, 1))} (tolerance ${HF_TOL.fbm.map(fmt).join(', ')})`;
+  report.push(line);
+  console.log(line);
+  expect(st.maxScaled[0]).toBeGreaterThan(HF_TOL.fbm[0]);
+  expect(maxOf(st.maxScaled, 1)).toBeGreaterThan(HF_TOL.fbm[1]);
+});
 
 // ---- 3. the harness can tell functions apart -------------------------------------------------
 
