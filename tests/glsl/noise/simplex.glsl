@@ -11,7 +11,7 @@
 //   float snoise(vec3 v)
 //     in:  v  noise-space position (period 289 along the skewed lattice)
 //     out: noise value, roughly in [-1, 1] (extrema about +-1.04), mean 0.
-//     Body verbatim from the reference (tests/unit/glsl/noise.test.ts compares it with
+//     Body verbatim from the reference (tests/unit/glsl/noise/simplex.test.ts compares it with
 //     node_modules/glsl-noise/simplex/3d.glsl, whitespace and comments ignored).
 //   vec4 snoiseGrad(vec3 v)
 //     out: vec4(value, d/dx, d/dy, d/dz); .x is computed by the same operations as snoise(v).
