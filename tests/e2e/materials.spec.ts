@@ -2,7 +2,7 @@ import { expect, test } from '@playwright/test';
 import { Document, NodeIO } from '@gltf-transform/core';
 import { KHRMaterialsEmissiveStrength, KHRTextureTransform } from '@gltf-transform/extensions';
 import { PNG } from 'pngjs';
-import { boot, coverage, screenshotPng } from './util';
+import { boot, coverage, isObjectPixel, meanLuma, screenshotPng } from './util';
 import { dropFiles, quadDocument } from './fixtures';
 
 /** Average colour of the pixels that are not background. */
@@ -10,7 +10,7 @@ function meanColor(png: PNG): [number, number, number] {
   const sum = [0, 0, 0];
   let n = 0;
   for (let i = 0; i < png.data.length; i += 4) {
-    if (Math.abs(png.data[i] - 13) <= 2 && Math.abs(png.data[i + 1] - 13) <= 2 && Math.abs(png.data[i + 2] - 13) <= 2) continue;
+    if (!isObjectPixel(png.data, i)) continue;
     for (let c = 0; c < 3; c++) sum[c] += png.data[i + c];
     n++;
   }
@@ -104,4 +104,17 @@ test('no WebGL2: a clear message in place of the canvas', async ({ page }) => {
   await expect(page.locator('.fatal')).toContainText(/WebGL2/);
   await expect(page.locator('body')).toHaveAttribute('data-state', 'error');
   await expect(page.locator('#view')).toHaveCount(0);
+});
+
+test('lights: switching all four off leaves only the ambient term', async ({ page }) => {
+  await boot(page, 'model=sphere');
+  const lit = meanLuma(await screenshotPng(page));
+  await page.evaluate(() => window.patina.set({ light1On: false, light2On: false, light3On: false, light4On: false }));
+  const dark = meanLuma(await screenshotPng(page));
+  expect(dark).toBeLessThan(lit * 0.5);
+  await page.evaluate(() => window.patina.set({ light1On: true, light1Color: '#ff0000' }));
+  const png = await screenshotPng(page);
+  let red = 0;
+  for (let i = 0; i < png.data.length; i += 4) if (png.data[i] > png.data[i + 1] + 30) red++;
+  expect(red).toBeGreaterThan(200);
 });

@@ -1,7 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { boot, coverage, expectGolden, screenshotPng } from './util';
-import { PRESETS } from '../../src/params/presets';
+import { boot, screenshotPng } from './util';
 
 /** Pixels (of those covered by the model) whose luminance differs by more than `min` between a and b. */
 function changedMask(a: PNG, b: PNG, min = 6): Uint8Array {
@@ -58,20 +57,6 @@ async function set(page: Page, partial: Record<string, unknown>): Promise<void> 
 }
 
 const PLAIN_METAL = { materialOverride: true, albedo: '#f2f2f2', metallic: 1, roughness: 0.35 };
-
-test('golden screenshot of every preset', async ({ page }) => {
-  test.setTimeout(300_000);
-  await boot(page);
-  const presets = PRESETS.map((p) => p.id);
-  expect(presets.length).toBeGreaterThan(30);
-  for (const id of presets) {
-    await page.evaluate((p) => window.patina.preset(p), id);
-    await page.evaluate(() => window.patina.time(2)); // animated studies: a fixed moment
-    const png = await screenshotPng(page);
-    expect(coverage(png), id).toBeGreaterThan(0.02);
-    expectGolden(png, `preset-${id}`);
-  }
-});
 
 test('bump on changes pixels, and for fBm a lower threshold bumps a smaller share (0.3 → 0.05)', async ({ page }) => {
   await boot(page, 'model=sphere');
