@@ -221,3 +221,59 @@ export function compare(
 }
 
 export const range = (from: number, to: number): number[] => Array.from({ length: to - from }, (_, i) => from + i);
+
+// ---- wide points: inputs of more than one vec3 -----------------------------------------------
+// A point of K texels (K vec4 inputs): the point set's first size/K rows hold every point's
+// first vec4, the next size/K rows the second, and so on. evalWideFragment's modes are vec4
+// expressions of `vec4 t[K]`; the result of point i is at index i (texel (i % size, i / size)),
+// and the rows below size/K of a result are left over and not meaningful.
+
+export interface WideFragmentSpec {
+  /** #include lines of the entry */
+  readonly includes: readonly string[];
+  /** vec4 expressions of `vec4 t[texelsPerPoint]`, selected by u_mode = index */
+  readonly modes: readonly string[];
+  /** K: vec4 inputs per point; must divide the point set's size */
+  readonly texelsPerPoint: number;
+}
+
+/** A fragment shader like evalFragment's, whose modes see the K input vec4s of a point as t[0..K-1]. */
+export function evalWideFragment(spec: WideFragmentSpec, sources: Readonly<Record<string, string>>, size: number): string {
+  const k = spec.texelsPerPoint;
+  if (!(k >= 1 && size % k === 0)) throw new Error(`texelsPerPoint ${k} must divide the size ${size}`);
+  const fetches = Array.from({ length: k }, (_, j) => `texelFetch(u_points, ivec2(gl_FragCoord.xy) + ivec2(0, ${j * (size / k)}), 0)`);
+  const entry = '<virtual>/wide-eval.frag.glsl';
+  const text = [
+    '#version 300 es',
+    'precision highp float;',
+    'precision highp int;',
+    ...spec.includes.map((f) => `#include "${f}"`),
+    'uniform highp sampler2D u_points;',
+    'uniform int u_mode;',
+    'out vec4 o_value;',
+    'void main() {',
+    `  vec4 t[${k}] = vec4[${k}](${fetches.join(', ')});`,
+    '  switch (u_mode) {',
+    ...spec.modes.map((m, i) => `    case ${i}: o_value = ${m}; break;`),
+    '    default: o_value = vec4(0.0);',
+    '  }',
+    '}',
+  ].join('\n');
+  return resolveIncludes(entry, { ...sources, [entry]: text }).code;
+}
+
+/**
+ * Lays out points of K vec4s each (4·K numbers per point, as float32) for evalWideFragment: a
+ * point set of size × size texels. At most size²/K points; unused texels are 0.
+ */
+export function packWidePoints(points: readonly (readonly number[])[], size: number, texelsPerPoint: number): number[] {
+  const k = texelsPerPoint;
+  const perBlock = (size * size) / k;
+  if (points.length > perBlock) throw new Error(`${points.length} points do not fit: at most ${perBlock} of ${k} texels in ${size}×${size}`);
+  const out = new Array<number>(size * size * 4).fill(0);
+  points.forEach((pt, i) => {
+    if (pt.length !== 4 * k) throw new Error(`point ${i} has ${pt.length} numbers, not ${4 * k}`);
+    for (let j = 0; j < k; j++) for (let c = 0; c < 4; c++) out[4 * (j * perBlock + i) + c] = Math.fround(pt[4 * j + c]);
+  });
+  return out;
+}
