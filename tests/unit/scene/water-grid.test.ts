@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { WATER_HALF_SIZE, waterGridAsset, waterGridSpacing } from '../../src/scene/water-grid';
+import { WATER_HALF_SIZE, waterGridAsset, waterGridSpacing } from '../../../src/scene/water-grid';
 
 /** Triangles of a strip with primitive restart, with WebGL's alternating winding. */
 function stripTriangles(indices: Uint32Array): [number, number, number][] {

@@ -1,16 +1,11 @@
-// Physics checks for src/math/brdf.ts (the CPU mirror of src/shaders/brdf/*.glsl) plus a
-// structural check of the GLSL chunks themselves (function names/signatures, headers, guards).
-import { mulberry32 as rng } from '../random';
-import { readFileSync, existsSync } from 'node:fs';
-import { dirname, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
+// Physics checks for src/math/brdf.ts, the CPU mirror of src/shaders/brdf/*.glsl and
+// common/{color,tonemap}.glsl: normalisation, energy, reciprocity, limits, known values. That the
+// GLSL computes the same numbers is tests/e2e/brdf-parity.spec.ts (on the GPU); the chunks'
+// structure is tests/unit/shaders/.
+import { mulberry32 as rng } from '../../random';
 import { describe, expect, it } from 'vitest';
 import {
-  ACES_INPUT_COLUMNS,
-  ACES_OUTPUT_COLUMNS,
-  EPSILON,
   INV_PI,
-  PI,
   TONEMAP_ACES,
   TONEMAP_NONE,
   TONEMAP_PBR_NEUTRAL,
@@ -30,7 +25,7 @@ import {
   toneMapPbrNeutral,
   toneMapReinhard,
   type RGB,
-} from '../../src/math/brdf';
+} from '../../../src/math/brdf';
 
 type V3 = [number, number, number];
 
@@ -122,10 +117,12 @@ describe('Fresnel (Schlick 1994)', () => {
 });
 
 describe('GGX distribution (Walter et al. 2007)', () => {
-  it.each(ROUGHNESSES)('∫ D(h)(n·h) dω = 1 within 1%% (roughness %s)', (roughness) => {
-    const integral = integrateHemisphere((h) => distributionGGX(h[2], roughness) * h[2], 20000, 8);
-    expect(Math.abs(integral - 1)).toBeLessThan(0.01);
-  });
+  for (const roughness of ROUGHNESSES) {
+    it(`∫ D(h)(n·h) dω = 1 within 1 % (roughness ${roughness})`, () => {
+      const integral = integrateHemisphere((h) => distributionGGX(h[2], roughness) * h[2], 20000, 8);
+      expect(Math.abs(integral - 1)).toBeLessThan(0.01);
+    });
+  }
 
   it('uses alpha = roughness² (peak value 1/(π α²) at NdotH = 1)', () => {
     for (const r of ROUGHNESSES) {
@@ -153,10 +150,33 @@ describe('Smith–Schlick geometry term', () => {
     }
   });
 
-  it('uses the direct-lighting remap k = (roughness + 1)² / 8', () => {
-    const r = 0.5;
-    const k = (r + 1) ** 2 / 8;
-    expect(geometrySmith(0.3, 0.7, r)).toBeCloseTo((0.3 / (0.3 * (1 - k) + k)) * (0.7 / (0.7 * (1 - k) + k)), 12);
+  it('is symmetric in V and L, grows with NdotX and falls with roughness', () => {
+    for (const r of ROUGHNESSES) {
+      for (let v = 0.05; v <= 1; v += 0.05) {
+        for (let l = 0.05; l <= 1; l += 0.05) expect(geometrySmith(v, l, r)).toBe(geometrySmith(l, v, r));
+        expect(geometrySmith(v, 1, r)).toBeLessThanOrEqual(geometrySmith(Math.min(1, v + 0.05), 1, r));
+        expect(geometrySmith(v, 1, Math.min(1, r + 0.1))).toBeLessThanOrEqual(geometrySmith(v, 1, r));
+      }
+    }
+  });
+
+  it("approximates the exact Smith G1 for GGX at Karis' remapped α = ((roughness + 1)/2)² (within 0.1)", () => {
+    // Exact Smith masking for GGX (Walter et al. 2007, eq. 34; Heitz 2014): 2x / (x + √(α² + (1 − α²)x²)).
+    // Schlick's G1 with k = α/2 fits it; UE4's direct-light remap evaluates it at α = ((r + 1)/2)².
+    // Measured max |Schlick − exact| over x: 0.089 (r 0.2), 0.073 (0.35), 0.057 (0.5), 0.023 (0.8), 0 (1);
+    // at the unremapped α = r² the fit is much worse (0.65 at r 0.2), so a wrong remap fails here.
+    const exactG1 = (x: number, alpha: number): number => (2 * x) / (x + Math.sqrt(alpha * alpha + (1 - alpha * alpha) * x * x));
+    for (const r of ROUGHNESSES) {
+      let remapped = 0;
+      let plain = 0;
+      for (let x = 0.01; x <= 1; x += 0.01) {
+        const g = geometrySmith(x, 1, r); // G1(NdotL = 1) = 1 for any k: this is G1(x)
+        remapped = Math.max(remapped, Math.abs(g - exactG1(x, ((r + 1) / 2) ** 2)));
+        plain = Math.max(plain, Math.abs(g - exactG1(x, r * r)));
+      }
+      expect(remapped, `roughness ${r}`).toBeLessThan(0.1);
+      if (r < 1) expect(plain, `roughness ${r}`).toBeGreaterThan(remapped + 0.05);
+    }
   });
 });
 
@@ -166,28 +186,39 @@ describe('Cook–Torrance (LearnOpenGL, PBR/Lighting)', () => {
     expect(cookTorrance(N, viewAt(20), [1, 0, 0], WHITE, 1, 0.5)).toEqual([0, 0, 0]);
   });
 
-  it('matches a hand evaluation at one configuration', () => {
+  it('a smooth metal peaks at the mirror direction, and the peak widens with roughness', () => {
+    // f_r over the light angle in the plane of V and N. Rougher lobes peak a little off-specular
+    // (G and F grow towards grazing L): measured 32° at roughness 0.5, so 0.5 only counts for the width.
     const V = viewAt(30);
-    const L: V3 = [-Math.sin(deg(50)), 0, Math.cos(deg(50))];
-    const albedo: V3 = [0.8, 0.5, 0.2];
-    const metallic = 0.3;
-    const roughness = 0.45;
-    const Hn = Math.hypot(V[0] + L[0], V[1] + L[1], V[2] + L[2]);
-    const H: V3 = [(V[0] + L[0]) / Hn, (V[1] + L[1]) / Hn, (V[2] + L[2]) / Hn];
-    const NdotV = V[2];
-    const NdotL = L[2];
-    const VdotH = V[0] * H[0] + V[2] * H[2];
-    const a2 = roughness ** 4;
-    const D = a2 / (Math.PI * (H[2] ** 2 * (a2 - 1) + 1) ** 2);
-    const k = (roughness + 1) ** 2 / 8;
-    const G = (NdotV / (NdotV * (1 - k) + k)) * (NdotL / (NdotL * (1 - k) + k));
-    const got = cookTorrance(N, V, L, albedo, metallic, roughness);
-    for (let i = 0; i < 3; i++) {
-      const f0 = 0.04 + (albedo[i]! - 0.04) * metallic;
-      const F = f0 + (1 - f0) * (1 - VdotH) ** 5;
-      const fr = ((1 - F) * (1 - metallic) * albedo[i]!) / Math.PI + (D * G * F) / (4 * NdotV * NdotL + 1e-4);
-      expect(got[i]!).toBeCloseTo(fr * NdotL, 12);
+    const lightAt = (deg_: number): V3 => [-Math.sin(deg(deg_)), 0, Math.cos(deg(deg_))]; // other side of N
+    const angles = Array.from({ length: 171 }, (_, i) => -85 + i);
+    const widths: number[] = [];
+    for (const roughness of [0.2, 0.35, 0.5]) {
+      const shade = angles.map((a) => cookTorrance(N, V, lightAt(a), WHITE, 1, roughness)[0] / Math.cos(deg(a)));
+      const peak = Math.max(...shade);
+      if (roughness < 0.5) expect(angles[shade.indexOf(peak)], `roughness ${roughness}`).toBe(30);
+      widths.push(shade.filter((f) => f > peak / 2).length);
     }
+    expect(widths[0]).toBeLessThan(widths[1]);
+    expect(widths[1]).toBeLessThan(widths[2]);
+  });
+
+  it('metals tint the highlight with their albedo, dielectrics keep it white', () => {
+    // At V = L = N: H = N, F = F0, so a metal (F0 = albedo, no diffuse) shades ∝ albedo …
+    const albedo: V3 = [0.9, 0.5, 0.2];
+    const metal = cookTorrance(N, N, N, albedo, 1, 0.4);
+    for (let i = 1; i < 3; i++) expect(metal[i]! / metal[0]!).toBeCloseTo(albedo[i]! / albedo[0]!, 9);
+    // … and a black dielectric has only its grey F0 = 0.04 specular.
+    const black = cookTorrance(N, viewAt(20), viewAt(-35), BLACK, 0, 0.4);
+    expect(black[0]).toBeGreaterThan(0);
+    expect(black[1]).toBe(black[0]);
+    expect(black[2]).toBe(black[0]);
+    // Metallic removes the diffuse term: with the specular lobe far away (V, L at ±60°, roughness 0.2),
+    // the metal is near black where the dielectric keeps its albedo/π · NdotL look.
+    const off = cookTorrance(N, viewAt(60), [0, Math.sin(deg(60)), Math.cos(deg(60))], WHITE, 1, 0.2)[0];
+    const diffuse = cookTorrance(N, viewAt(60), [0, Math.sin(deg(60)), Math.cos(deg(60))], WHITE, 0, 0.2)[0];
+    expect(off).toBeLessThan(0.02);
+    expect(diffuse).toBeGreaterThan(0.1);
   });
 
   it('is reciprocal: f_r(V, L) = f_r(L, V) for random directions', () => {
@@ -412,111 +443,5 @@ describe('sRGB transfer (IEC 61966-2-1)', () => {
     expect(linearToSrgb(0.002)).toBeCloseTo(0.002 * 12.92, 12); // linear segment
     expect(Math.abs(linearToSrgb(0.0031308) - linearToSrgb(0.0031308 + 1e-9))).toBeLessThan(1e-6);
     expect(Math.abs(srgbToLinear(0.04045) - srgbToLinear(0.04045 + 1e-9))).toBeLessThan(1e-6);
-  });
-});
-
-// ---------------------------------------------------------------------------------------------
-// GLSL chunks: every function the renderer calls must exist with exactly this signature.
-// ---------------------------------------------------------------------------------------------
-
-const SHADERS = resolve(dirname(fileURLToPath(import.meta.url)), '../../src/shaders');
-const read = (rel: string): string => readFileSync(resolve(SHADERS, rel), 'utf8');
-
-const CHUNKS: Record<string, string[]> = {
-  'common/constants.glsl': [],
-  'brdf/fresnel.glsl': ['vec3 F_Schlick(float, vec3)', 'vec3 F0_metallic(vec3, float)'],
-  'brdf/distribution.glsl': ['float D_GGX(float, float)'],
-  'brdf/geometry.glsl': ['float G_SchlickGGX(float, float)', 'float G_Smith(float, float, float)'],
-  'brdf/cook-torrance.glsl': ['vec3 cookTorrance(vec3, vec3, vec3, vec3, float, float)'],
-  'brdf/blinn-phong.glsl': [
-    'vec3 blinnPhong(vec3, vec3, vec3, vec3, float, float)',
-    'float shininessFromRoughness(float)',
-  ],
-  'common/color.glsl': ['vec3 srgbToLinear(vec3)', 'vec4 srgbToLinear(vec4)', 'vec3 linearToSrgb(vec3)'],
-  'common/tonemap.glsl': [
-    'vec3 toneMapReinhard(vec3)',
-    'vec3 toneMapACES(vec3)',
-    'vec3 toneMapPbrNeutral(vec3)',
-    'vec3 toneMap(vec3, float)',
-  ],
-};
-
-/** All function definitions in a GLSL source, as "ret name(type, type)" (comments stripped). */
-function glslFunctions(src: string): string[] {
-  const code = src.replace(/\/\*[\s\S]*?\*\//g, '').replace(/\/\/.*$/gm, '');
-  const out: string[] = [];
-  const re = /\b(void|float|int|bool|vec[234]|mat[234])\s+([A-Za-z_]\w*)\s*\(([^)]*)\)\s*\{/g;
-  for (const m of code.matchAll(re)) {
-    const params = m[3]!
-      .split(',')
-      .map((p) => p.trim())
-      .filter((p) => p.length > 0 && p !== 'void')
-      .map((p) => p.split(/\s+/).slice(-2, -1)[0] ?? p);
-    out.push(`${m[1]} ${m[2]}(${params.join(', ')})`);
-  }
-  return out;
-}
-
-describe('GLSL chunks (src/shaders)', () => {
-  it.each(Object.keys(CHUNKS))('%s: header comment, include guard, expected functions', (rel) => {
-    const src = read(rel);
-    // Starts with a comment header (several lines, names the chunk).
-    const lines = src.split('\n');
-    expect(lines[0]!.startsWith('//')).toBe(true);
-    expect(lines[0]).toContain(rel);
-    expect(lines.filter((l) => l.startsWith('//')).length).toBeGreaterThanOrEqual(4);
-
-    // Include guard named after the path: brdf/cook-torrance.glsl → BRDF_COOK_TORRANCE_GLSL.
-    const guard = rel.toUpperCase().replace(/[^A-Z0-9]/g, '_');
-    const code = src.replace(/\/\/.*$/gm, '').trim();
-    expect(code.startsWith(`#ifndef ${guard}\n#define ${guard}\n`)).toBe(true);
-    expect(code.endsWith('#endif')).toBe(true);
-
-    // Functions only: no #version, precision, or global in/out/uniform declarations.
-    expect(code).not.toMatch(/^\s*#version\b/m);
-    expect(code).not.toMatch(/^\s*precision\b/m);
-    expect(code).not.toMatch(/^\s*(uniform|in|out|attribute|varying)\s/m);
-
-    const defined = glslFunctions(src);
-    for (const sig of CHUNKS[rel]!) expect(defined).toContain(sig);
-    // Every function is defined once per signature.
-    expect(new Set(defined).size).toBe(defined.length);
-
-    // Every #include resolves relative to src/shaders/.
-    for (const m of src.matchAll(/^\s*#include\s+"([^"]+)"/gm)) {
-      expect(existsSync(resolve(SHADERS, m[1]!)), `${rel} includes ${m[1]}`).toBe(true);
-    }
-  });
-
-  it('cook-torrance.glsl includes its building blocks', () => {
-    const src = read('brdf/cook-torrance.glsl');
-    for (const inc of ['common/constants.glsl', 'brdf/fresnel.glsl', 'brdf/distribution.glsl', 'brdf/geometry.glsl']) {
-      expect(src).toContain(`#include "${inc}"`);
-    }
-  });
-
-  it('constants.glsl defines PI, INV_PI, EPSILON with the values the TS mirror uses', () => {
-    const src = read('common/constants.glsl');
-    const def = (name: string): number => Number(new RegExp(`#define ${name} (\\S+)`).exec(src)![1]);
-    expect(def('PI')).toBe(PI);
-    expect(def('INV_PI')).toBe(INV_PI);
-    expect(def('EPSILON')).toBe(EPSILON);
-    expect(Math.abs(PI - Math.PI)).toBeLessThan(1e-11);
-    expect(Math.abs(INV_PI - 1 / Math.PI)).toBeLessThan(1e-11);
-  });
-
-  it('tonemap.glsl: TONEMAP defaults to 1 and its ACES matrices match the TS mirror', () => {
-    const src = read('common/tonemap.glsl');
-    expect(src).toMatch(/#ifndef TONEMAP\s*\n#define TONEMAP 1\s*\n#endif/);
-    for (const [mode, fn] of [[1, 'toneMapReinhard'], [2, 'toneMapACES'], [3, 'toneMapPbrNeutral']] as const) {
-      expect(src).toMatch(new RegExp(`#(el)?if TONEMAP == ${mode}\\s*\\n\\s*c = ${fn}\\(c\\);`));
-    }
-    expect(src).toContain('startCompression = 0.8 - 0.04');
-    expect(src).toContain('desaturation = 0.15');
-    const mats = [...src.matchAll(/const mat3 (\w+) = mat3\(([^)]*)\)/g)];
-    expect(mats.map((m) => m[1])).toEqual(['ACESInputMat', 'ACESOutputMat']);
-    const nums = (m: RegExpMatchArray): number[] => m[2]!.split(',').map((s) => Number(s.trim()));
-    expect(nums(mats[0]!)).toEqual(ACES_INPUT_COLUMNS.flat());
-    expect(nums(mats[1]!)).toEqual(ACES_OUTPUT_COLUMNS.flat());
   });
 });
