@@ -2,7 +2,7 @@
 // the panel open and every folder expanded, and phone size), on an embed, and on embed.html.
 import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
-import { boot } from './util';
+import { boot, waitIdle } from './util';
 
 async function seriousViolations(page: Page): Promise<string[]> {
   const results = await new AxeBuilder({ page }).analyze();
@@ -19,7 +19,7 @@ test('the full app on a desktop, every folder open and explanations shown', asyn
   });
   await page.locator('#controls .lil-controller').filter({ hasText: 'Show explanations' }).locator('input').check();
   await page.evaluate(() => window.patina.set({}));
-  await page.waitForTimeout(500);
+  await waitIdle(page);
   expect(await seriousViolations(page)).toEqual([]);
 });
 

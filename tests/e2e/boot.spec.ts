@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { boot, collectErrors, coverage, screenshotPng } from './util';
+import { boot, collectErrors, coverage, screenshotPng, waitIdle } from './util';
 
 test('boots with the default model, no console errors, and a complete info()', async ({ page }) => {
   const errors = collectErrors(page);
@@ -48,9 +48,11 @@ test('a ?model= that is not http(s) or relative is refused with a message', asyn
 });
 
 test('render on demand: an idle page draws no frames', async ({ page }) => {
+  await page.clock.install(); // fakes requestAnimationFrame and timers: runFor fires what a second would
   await boot(page);
+  await waitIdle(page);
   const before = await page.evaluate(() => window.patina.info().framesDrawn);
-  await page.waitForTimeout(1000);
+  await page.clock.runFor(1000);
   const after = await page.evaluate(() => window.patina.info().framesDrawn);
   expect(after).toBe(before);
   await page.evaluate(() => window.patina.set({ roughness: 0.8 }));

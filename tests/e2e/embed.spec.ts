@@ -4,7 +4,7 @@ import { expect, test, type Frame, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { PARAMS } from '../../src/params/schema';
 import { PRESETS, presetParams } from '../../src/params/presets';
-import { boot, collectErrors, screenshotPng } from './util';
+import { boot, collectErrors, screenshotPng, waitIdle } from './util';
 
 function origins(): { app: string; host: string } {
   const app = new URL(String(test.info().project.use.baseURL));
@@ -27,6 +27,25 @@ async function openHost(page: Page, extra = ''): Promise<Frame> {
   return frame;
 }
 
+/**
+ * Waits until every message the embed has posted to the host page so far has arrived: the frame
+ * posts a marker after them (postMessage keeps the order between two windows) and the host waits for it.
+ */
+async function flushMessages(page: Page, frame: Frame): Promise<void> {
+  await page.evaluate(() => {
+    (window as unknown as { testFlushed: Promise<void> }).testFlushed = new Promise<void>((resolve) => {
+      const on = (e: MessageEvent): void => {
+        if (e.data !== 'patina-test-flush') return;
+        window.removeEventListener('message', on);
+        resolve();
+      };
+      window.addEventListener('message', on);
+    });
+  });
+  await frame.evaluate(() => window.parent.postMessage('patina-test-flush', '*'));
+  await page.evaluate(() => (window as unknown as { testFlushed: Promise<void> }).testFlushed);
+}
+
 type Received = { event?: string; id?: string | number | null; ok?: boolean; error?: string; result?: unknown; data?: Record<string, unknown> };
 const received = (page: Page) => page.evaluate(() => window.patinaHost.received as Received[]);
 
@@ -35,6 +54,7 @@ const plainNumber = PARAMS.find((p) => p.type === 'number' && !p.integer && p.id
 test('?embed=1: no panel or toolbar, a small overlay with the preset and a link to the full app', async ({ page }) => {
   const errors = collectErrors(page);
   const preset = PRESETS[PRESETS.length - 1];
+  await page.clock.install(); // fakes timers: runFor fires the URL writer's debounce if it was armed
   await boot(page, `embed=1&preset=${preset.id}`);
   await expect(page.locator('#controls')).toHaveCount(0);
   await expect(page.locator('#toolbar')).toHaveCount(0);
@@ -50,7 +70,7 @@ test('?embed=1: no panel or toolbar, a small overlay with the preset and a link 
   expect(box!.width * box!.height).toBeLessThan(0.12 * 320 * 240);
   // The URL of an embed is left alone (no replaceState inside the iframe).
   await page.evaluate(() => window.patina.set({ roughness: 0.9 }));
-  await page.waitForTimeout(1500);
+  await page.clock.runFor(1500); // the full app writes the URL after at most 1 s (url-sync's maxWait)
   expect(new URL(page.url()).searchParams.get('roughness')).toBeNull();
   expect(errors).toEqual([]);
 });
@@ -66,9 +86,11 @@ test('controls=0 removes all UI', async ({ page }) => {
 test('zoom=0 leaves the mouse wheel to the page; otherwise the wheel zooms', async ({ page }) => {
   await boot(page, 'embed=1&zoom=0');
   const d0 = (await page.evaluate(() => window.patina.camera())).distance;
+  // A listener on window sees the wheel event after the canvas's own handler has run.
+  await page.evaluate(() => window.addEventListener('wheel', () => document.body.setAttribute('data-test-wheel', 'seen'), { once: true }));
   await page.mouse.move(160, 120);
   await page.mouse.wheel(0, 400);
-  await page.waitForTimeout(200);
+  await expect(page.locator('body')).toHaveAttribute('data-test-wheel', 'seen');
   expect((await page.evaluate(() => window.patina.camera())).distance).toBe(d0);
   await boot(page, 'embed=1');
   await page.mouse.move(160, 120);
@@ -179,12 +201,12 @@ test('malformed messages get error replies and change nothing', async ({ page })
 test('messages from a non-allowed origin, or not from the parent window, are refused', async ({ page }) => {
   // allowOrigin names some other site: the real parent (localhost) is not allowed.
   const frame = await openHost(page, '&allowOrigin=https://example.com');
-  await page.waitForTimeout(500);
+  await flushMessages(page, frame);
   expect((await received(page)).some((m) => m.event === 'ready')).toBe(false);
   const before = await frame.evaluate(() => window.patina.get());
   await page.evaluate(() => window.patinaHost.client.sendRaw({ api: 'patina', version: 1, id: 'x1', type: 'set', params: { roughness: 0.95 } }));
   await expect.poll(() => frame.evaluate(() => window.patinaEmbed!.stats.refused)).toBeGreaterThan(0);
-  await page.waitForTimeout(500);
+  await flushMessages(page, frame);
   expect(await received(page)).toEqual([]);
   expect(await frame.evaluate(() => window.patina.get())).toEqual(before);
 
@@ -205,11 +227,12 @@ test('allowOrigin listing the parent lets it in', async ({ page }) => {
 });
 
 test('an idle embed renders no frames', async ({ page }) => {
+  await page.clock.install(); // the whole context, the iframe too: runFor fires what 2 s would
   const frame = await openHost(page);
   await expect(page.locator('#status')).toContainText('ready');
-  await page.waitForTimeout(500);
+  await waitIdle(frame);
   const before = await frame.evaluate(() => window.patina.info().framesDrawn);
-  await page.waitForTimeout(2000);
+  await page.clock.runFor(2000);
   expect(await frame.evaluate(() => window.patina.info().framesDrawn)).toBe(before);
   // …and draws again when asked to change.
   await page.getByRole('button', { name: 'Polished (roughness 0.1)' }).click();

@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { boot, coverage, diffFraction, screenshotPng } from './util';
+import { boot, coverage, diffFraction, isObjectPixel, screenshotPng, waitIdle } from './util';
 
 async function preset(page: Page, id: string, t = 2): Promise<void> {
   await page.evaluate((p) => window.patina.preset(p), id);
@@ -22,7 +22,7 @@ function meanAbsDiff(a: PNG, b: PNG): number {
 function detail(png: PNG): number {
   const { width: w, height: h, data } = png;
   const lum = (i: number) => 0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2];
-  const bg = (i: number) => Math.abs(data[i] - 13) <= 2 && Math.abs(data[i + 1] - 13) <= 2 && Math.abs(data[i + 2] - 13) <= 2;
+  const bg = (i: number) => !isObjectPixel(data, i);
   let sum = 0;
   let n = 0;
   for (let y = 1; y < h - 1; y++)
@@ -106,17 +106,19 @@ test("water: the thesis' neighbour normals and the analytic normals light the wa
 });
 
 test('animation draws frames while playing and none once paused', async ({ page }) => {
+  // Playwright's clock fakes requestAnimationFrame: runFor(800) runs the frames 0.8 s would.
+  await page.clock.install();
   await boot(page);
   await page.evaluate(() => window.patina.preset('sun-surface'));
-  const f0 = await page.evaluate(() => window.patina.info().framesDrawn);
-  await page.waitForTimeout(800);
-  const f1 = await page.evaluate(() => window.patina.info().framesDrawn);
-  expect(f1 - f0).toBeGreaterThan(2);
+  const frames = (): Promise<number> => page.evaluate(() => window.patina.info().framesDrawn);
+  const f0 = await frames();
+  await page.clock.runFor(800);
+  expect((await frames()) - f0).toBeGreaterThan(2);
   await set(page, { play: false });
-  await page.waitForTimeout(300);
-  const f2 = await page.evaluate(() => window.patina.info().framesDrawn);
-  await page.waitForTimeout(800);
-  expect(await page.evaluate(() => window.patina.info().framesDrawn)).toBe(f2);
+  await waitIdle(page); // the frame already scheduled is drawn, and no other is asked for
+  const f2 = await frames();
+  await page.clock.runFor(800);
+  expect(await frames()).toBe(f2);
 });
 
 test('?t= freezes the clock: the link reproduces the same moment', async ({ page }) => {

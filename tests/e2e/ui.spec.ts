@@ -4,7 +4,7 @@ import { PNG } from 'pngjs';
 import { readFileSync } from 'node:fs';
 import { PARAMS, defaults } from '../../src/params/schema';
 import { PRESETS, presetParams } from '../../src/params/presets';
-import { boot, collectErrors } from './util';
+import { boot, collectErrors, waitIdle } from './util';
 
 const DESKTOP = { width: 900, height: 640 };
 
@@ -121,30 +121,32 @@ test.describe('desktop', () => {
     expect(groups).toEqual([...new Set(PRESETS.map((p) => p.group))]);
     const ids = await page.locator('#preset-select optgroup option').evaluateAll((els) => els.map((e) => (e as HTMLOptionElement).value));
     expect(ids).toEqual(PRESETS.map((p) => p.id));
-    const preset = PRESETS.find((p) => p.model && p.model !== 'teapot') ?? PRESETS[PRESETS.length - 1];
-    await page.locator('#preset-select').selectOption(preset.id);
-    await expect.poll(() => page.evaluate(() => window.patina.get())).toEqual(presetParams(preset));
-    if (preset.model) {
-      await expect.poll(() => page.evaluate(() => window.patina.info().model)).toContain(preset.model);
-      await expect(page.locator('#model-select')).toHaveValue(preset.model);
-    }
-    await expect(page.locator('.message.info')).toContainText(preset.label);
+    const preset = PRESETS.find((p) => p.model && p.model !== 'teapot');
+    expect(preset?.model, 'a preset with a model other than the default teapot').toBeTruthy();
+    const model = preset!.model!;
+    await page.locator('#preset-select').selectOption(preset!.id);
+    await expect.poll(() => page.evaluate(() => window.patina.get())).toEqual(presetParams(preset!));
+    await expect.poll(() => page.evaluate(() => window.patina.info().model)).toContain(model);
+    await expect(page.locator('#model-select')).toHaveValue(model);
+    await expect(page.locator('.message.info')).toContainText(preset!.label);
   });
 
   test('the frame monitor never asks for frames: an idle page with the panel draws none', async ({ page }) => {
+    // Playwright's clock fakes timers and requestAnimationFrame: runFor(1500) fires the monitor's
+    // idle repaint (after 1.1 s) and any frame 1.5 s would bring.
+    await page.clock.install();
     await boot(page);
-    await page.waitForTimeout(300);
+    await waitIdle(page);
     const before = await page.evaluate(() => window.patina.info().framesDrawn);
-    await page.waitForTimeout(1500);
+    await page.clock.runFor(1500);
     expect(await page.evaluate(() => window.patina.info().framesDrawn)).toBe(before);
     await expect(page.locator('.patina-monitor')).toContainText(/idle|on demand/);
     await expect(page.locator('.patina-monitor')).toContainText(`${before} frames`);
     // A steady stream of frames (auto-rotate) is measured in fps.
-    const spin = PARAMS.find((p) => p.id === 'autorotate');
-    if (spin) {
-      await page.evaluate(() => window.patina.set({ autorotate: 90 }));
-      await expect(page.locator('.patina-monitor')).toContainText(/\d+ fps/, { timeout: 10_000 });
-    }
+    expect(PARAMS.some((p) => p.id === 'autorotate')).toBe(true);
+    await page.evaluate(() => window.patina.set({ autorotate: 90 }));
+    await page.clock.runFor(1500);
+    await expect(page.locator('.patina-monitor')).toContainText(/\d+ fps/);
   });
 
   test('Save PNG at 2× downloads twice the pixels per side, named after model and preset', async ({ page }) => {

@@ -1,6 +1,6 @@
 // Shared helpers for the browser tests: boot the app, read images back, measure them.
 
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test, type Frame, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import pixelmatch from 'pixelmatch';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -24,6 +24,11 @@ export async function boot(page: Page, query = ''): Promise<void> {
   await page.goto(`./${query ? `?${query}` : ''}`);
   await page.waitForFunction(() => !!window.patina, undefined, { timeout: 60_000 });
   await page.evaluate(() => window.patina.ready);
+}
+
+/** Waits until the app has nothing left to do: no frame scheduled, no model loading, no validator run (info().pending). */
+export async function waitIdle(target: Page | Frame): Promise<void> {
+  await target.waitForFunction(() => !window.patina.info().pending, undefined, { timeout: 60_000 });
 }
 
 export async function screenshotPng(page: Page, scale = 1): Promise<PNG> {
