@@ -6,7 +6,7 @@ import { expectChunk, readChunk } from '../helpers/glsl-chunks';
 
 const CHUNKS: Record<string, string[]> = {
   'common/constants.glsl': [],
-  'common/color.glsl': ['vec3 srgbToLinear(vec3)', 'vec3 linearToSrgb(vec3)'],
+  'common/color.glsl': ['vec3 srgbToLinear(vec3)', 'vec4 srgbToLinear(vec4)', 'vec3 linearToSrgb(vec3)'],
   'common/tonemap.glsl': ['vec3 toneMapReinhard(vec3)', 'vec3 toneMapACES(vec3)', 'vec3 toneMapPbrNeutral(vec3)', 'vec3 toneMap(vec3, float)'],
 };
 
