@@ -85,7 +85,7 @@ function weightParams(prefix: string, group: string, fractal: string, amount: nu
   return [
     {
       id: `${prefix}Fractal`, group, label: 'Fractal', type: 'enum', default: fractal, define: `${prefix.toUpperCase()}_FRACTAL`,
-      options: FRACTALS,
+      defineConstants: 'FRACTAL', options: FRACTALS,
       doc: 'Which fractal of the noise field drives this layer. Turbulence gives light, patchy dirt; fBm gives heavier, blotchy dirt (thesis Figures 13–14).',
     },
     {
@@ -154,7 +154,7 @@ const BUMP: ParamDef[] = [
   },
   {
     id: 'bumpFractal', group: 'Bump', label: 'Height function f', type: 'enum', default: 'fbm', define: 'BUMP_FRACTAL',
-    options: FRACTALS,
+    defineConstants: 'FRACTAL', options: FRACTALS,
     doc: 'Turbulence gives scratches, fBm corrosion, marble cracks (Figures 17, 18, 19).',
   },
   {

@@ -45,6 +45,8 @@ export interface EnumParam extends Base {
   type: 'enum';
   default: string;
   options: readonly { value: string; label: string }[];
+  /** Prefix of the options' GLSL constants when several enums share one set (`FRACTAL` → FRACTAL_FBM); default: `define`. */
+  defineConstants?: string;
 }
 export interface Vec3Param extends Base {
   type: 'vec3';

@@ -1,7 +1,10 @@
 // Shader variants: one program per (entry points, sorted defines), compiled once and cached.
 // A variant that fails to compile is remembered with its error, so it is not retried each frame.
+// Every program also gets the named enum constants (STUDY_WATER …, see enum-defines.ts); they
+// are the same for every variant, so they are not part of the cache key.
 
 import { linkProgram, ShaderError, type ShaderSource } from '../gl/program';
+import { ENUM_CONSTANTS } from './enum-defines';
 import { resolveIncludes, variantKey, withDefines } from './include';
 
 export type Defines = Record<string, string | number | boolean>;
@@ -59,8 +62,9 @@ export class ProgramCache {
   }
 
   private build(vs: string, fs: string, defines: Defines): Program | ShaderError {
+    const all = { ...ENUM_CONSTANTS, ...defines };
     try {
-      const linked = linkProgram(this.gl, withDefines(this.resolved(vs), defines), withDefines(this.resolved(fs), defines));
+      const linked = linkProgram(this.gl, withDefines(this.resolved(vs), all), withDefines(this.resolved(fs), all));
       return new Program(this.gl, linked.program, new Set(linked.uniforms.keys()));
     } catch (e) {
       return e instanceof ShaderError ? e : new ShaderError(e instanceof Error ? e.message : String(e));

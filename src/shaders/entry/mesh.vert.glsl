@@ -6,7 +6,7 @@
 precision highp float;
 
 #ifdef STUDY
-#if STUDY == 4
+#if STUDY == STUDY_WATER
 #define WATER_SURFACE
 #endif
 #endif

@@ -2,7 +2,8 @@
 // Water height pass: one texel per grid vertex, (height, normal.xyz), computed once per frame
 // so the mesh's vertex shader only fetches it (a vertex shared by six triangles would otherwise
 // evaluate the fBm up to six times where the vertex cache misses).
-// Defines: NOISE_OCTAVES, WATER_NORMALS (0 analytic, 1 thesis: grid neighbours, Figure 7).
+// Defines: NOISE_OCTAVES, WATER_NORMALS (WATER_NORMALS_ANALYTIC, or WATER_NORMALS_THESIS: grid
+// neighbours, Figure 7).
 
 precision highp float;
 
@@ -24,7 +25,7 @@ out vec4 o_heightNormal;
 void main() {
   vec2 xz = -u_gridHalfSize + floor(gl_FragCoord.xy) * u_gridSpacing;
   WaterParams w = WaterParams(u_time, u_waterHeight, u_waterFlow, u_waterSpeed, u_frequency, u_amplitude, u_persistence, u_lacunarity);
-#if WATER_NORMALS == 1
+#if WATER_NORMALS == WATER_NORMALS_THESIS
   float h = waterHeightValue(xz, w);
   float hx = waterHeightValue(xz + vec2(u_gridSpacing, 0.0), w);
   float hz = waterHeightValue(xz + vec2(0.0, u_gridSpacing), w);

@@ -35,7 +35,7 @@ vec3 shadePointLights(SurfacePoint s, bool lightOn[LIGHT_COUNT], vec3 lightPosit
     if (!lightOn[i]) continue;
     vec3 L;
     vec3 radiance = pointLightRadiance(lightPosition[i], lightColor[i], lightIntensity[i], s.position, L);
-#if SHADING == 1
+#if SHADING == SHADING_PHONG
     // Classic Phong look: full albedo as diffuse, white highlight; /π puts the diffuse on the
     // same scale as Lambert's c/π so the two models can be compared side by side.
     Lo += blinnPhong(s.N, s.V, L, s.albedo, shininessFromRoughness(s.roughness), 1.0) * INV_PI * radiance;

@@ -1,4 +1,4 @@
-// material/layers.glsl -- how one noise value becomes a material change (thesis 3.1).
+// material/layers.glsl -- how the noise field becomes a material change (thesis 3.1, 3.2.3).
 //
 //   layerWeight(f, amount, contrast, bias) = amount * clamp(contrast * f + bias, 0, 1)
 //     the blend factor of a layer; with amount 1, contrast 1, bias 0 it is the thesis' raw
@@ -8,10 +8,45 @@
 //   albedo:    albedo' = albedo * mix(1, clamp(contrast f + bias), amount)
 //                                                            thesis Figure 15b (noise as albedo map)
 //   metallic:  m' = mix(m, target, a)
-// Reference: thesis section 3.1 (Figures 13-15).
+//   applyMaterialLayers(s, field, layers): the four above, each where its *_LAYER define is on,
+//     reading the fractal its *_FRACTAL define picks.
+//   applyRelief(s, f, threshold, relief): with RELIEF_LAYER, mixes colour, roughness and metallic
+//     towards the relief material by amount * reliefMask(f, level, sharpness), level = the bump
+//     threshold (0 without BUMP_THRESHOLD), so colour lands exactly where the bump is
+//     (Figure 21); returns that mask (0 without the layer).
+// Reference: thesis section 3.1 (Figures 13-15) and 3.2.3.
 
 #ifndef MATERIAL_LAYERS_GLSL
 #define MATERIAL_LAYERS_GLSL
+
+#include "noise/field.glsl"
+#include "bump/height.glsl"
+#include "material/surface-point.glsl"
+
+// A layer's weight curve: amount * clamp(contrast * f + bias, 0, 1).
+struct LayerCurve {
+  float amount;
+  float contrast;
+  float bias;
+};
+
+struct MaterialLayers {
+  vec3 dirtColor;
+  LayerCurve dirt;
+  float roughnessTarget;
+  LayerCurve roughness;
+  LayerCurve albedo;
+  float metallicTarget;
+  LayerCurve metallic;
+};
+
+struct ReliefLayer {
+  vec3 color;
+  float amount;
+  float sharpness;
+  float roughness;
+  float metallic;
+};
 
 float layerWeight(float f, float amount, float contrast, float bias) {
   return amount * clamp(contrast * f + bias, 0.0, 1.0);
@@ -19,6 +54,42 @@ float layerWeight(float f, float amount, float contrast, float bias) {
 
 vec3 albedoNoise(vec3 albedo, float f, float amount, float contrast, float bias) {
   return albedo * mix(1.0, clamp(contrast * f + bias, 0.0, 1.0), amount);
+}
+
+float layerWeight(float f, LayerCurve c) {
+  return layerWeight(f, c.amount, c.contrast, c.bias);
+}
+
+void applyMaterialLayers(inout SurfacePoint s, NoiseField field, MaterialLayers l) {
+#ifdef DIRT_LAYER
+  s.albedo = mix(s.albedo, l.dirtColor, layerWeight(fieldFractal(field, DIRT_FRACTAL).x, l.dirt));
+#endif
+#ifdef ALBEDO_LAYER
+  s.albedo = albedoNoise(s.albedo, fieldFractal(field, ALBEDO_FRACTAL).x, l.albedo.amount, l.albedo.contrast, l.albedo.bias);
+#endif
+#ifdef ROUGHNESS_LAYER
+  s.roughness = mix(s.roughness, l.roughnessTarget, layerWeight(fieldFractal(field, ROUGHNESS_FRACTAL).x, l.roughness));
+#endif
+#ifdef METALLIC_LAYER
+  s.metallic = mix(s.metallic, l.metallicTarget, layerWeight(fieldFractal(field, METALLIC_FRACTAL).x, l.metallic));
+#endif
+}
+
+float applyRelief(inout SurfacePoint s, float height, float threshold, ReliefLayer r) {
+#ifdef RELIEF_LAYER
+#ifdef BUMP_THRESHOLD
+  float level = threshold;
+#else
+  float level = 0.0; // unclamped height: colour the valleys below zero
+#endif
+  float relief = r.amount * reliefMask(height, level, r.sharpness);
+  s.albedo = mix(s.albedo, r.color, relief);
+  s.roughness = mix(s.roughness, r.roughness, relief);
+  s.metallic = mix(s.metallic, r.metallic, relief);
+  return relief;
+#else
+  return 0.0;
+#endif
 }
 
 #endif

@@ -1,10 +1,30 @@
-// Shading normal from a tangent-space normal map.
-// With file tangents the TBN comes from them (glTF 2.0 §3.7.2.1, bitangent = cross(N, T)·w);
-// without, it is built from screen-space derivatives of position and UV.
-// Reference: Schüler 2013, "Normal Mapping Without Precomputed Tangents" (cotangent frame).
+// material/normal.glsl -- the shading normal of a glTF primitive: the interpolated vertex
+// normal, turned towards the viewer on the back of a double-sided surface, then tilted by the
+// tangent-space normal map.
+//
+//   facingNormal(n, frontFacing)          normalize(n), negated on back faces with DOUBLE_SIDED
+//   tbnFromTangent(N, tangent)            the file's tangents (glTF 2.0 section 3.7.2.1,
+//                                         bitangent = cross(N, T) · w)
+//   tbnFromDerivatives(N, P, uv)          without tangents: from screen-space derivatives of
+//                                         position and UV
+//   perturbNormal(tbn, texel, scale)      normalize(tbn · ((2 texel - 1) with xy scaled))
+//   normalMapped(N, tangent, frontFacing, P, uv, texel, scale)
+//                                         the above together: the frame from the tangents with
+//                                         HAS_TANGENTS (flipped with the normal on back faces
+//                                         of DOUBLE_SIDED), else from the derivatives
+// Reference: glTF 2.0 section 3.9.3 (normalTexture.scale); Schüler 2013, "Normal Mapping
+//   Without Precomputed Tangents" (cotangent frame).
 
 #ifndef MATERIAL_NORMAL_GLSL
 #define MATERIAL_NORMAL_GLSL
+
+vec3 facingNormal(vec3 interpolated, bool frontFacing) {
+  vec3 N = normalize(interpolated);
+#ifdef DOUBLE_SIDED
+  if (!frontFacing) N = -N;
+#endif
+  return N;
+}
 
 mat3 tbnFromTangent(vec3 N, vec4 tangent) {
   vec3 T = normalize(tangent.xyz - N * dot(N, tangent.xyz));
@@ -30,6 +50,18 @@ vec3 perturbNormal(mat3 tbn, vec3 mapTexel, float scale) {
   vec3 n = mapTexel * 2.0 - 1.0;
   n.xy *= scale; // glTF normalTexture.scale scales X and Y
   return normalize(tbn * n);
+}
+
+vec3 normalMapped(vec3 N, vec4 tangent, bool frontFacing, vec3 position, vec2 uv, vec3 mapTexel, float scale) {
+#ifdef HAS_TANGENTS
+#ifdef DOUBLE_SIDED
+  if (!frontFacing) tangent.xyz = -tangent.xyz;
+#endif
+  mat3 tbn = tbnFromTangent(N, tangent);
+#else
+  mat3 tbn = tbnFromDerivatives(N, position, uv);
+#endif
+  return perturbNormal(tbn, mapTexel, scale);
 }
 
 #endif

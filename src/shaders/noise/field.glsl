@@ -97,7 +97,7 @@ NoiseField noiseFieldValue(vec3 p, NoiseParams np, float footprint) {
 }
 
 vec4 fieldFractal(NoiseField f, int kind) {
-  return kind == 0 ? f.turbulence : (kind == 1 ? f.fbm : f.marble);
+  return kind == FRACTAL_TURBULENCE ? f.turbulence : (kind == FRACTAL_FBM ? f.fbm : f.marble);
 }
 
 #endif

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { loadShaderSources } from '../shader-sources';
-import { resolveIncludes, withDefines, variantKey, IncludeError } from '../../src/render/include';
-import { mapCompileLog } from '../../src/gl/program';
+import { loadShaderSources } from '../../shader-sources';
+import { resolveIncludes, withDefines, variantKey, IncludeError } from '../../../src/render/include';
+import { mapCompileLog } from '../../../src/gl/program';
 
 const sources = {
   'main.glsl': '#version 300 es\n#include "a.glsl"\n#include "b.glsl"\nvoid main() {}\n',

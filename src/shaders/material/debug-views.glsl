@@ -1,0 +1,44 @@
+// material/debug-views.glsl -- the teaching views (schema "Pipeline stage"): one stage of the
+// procedural pipeline shown in place of the lit image, as a display colour.
+//
+//   debugViewColor(field, height, s, relief) for DEBUG_VIEW:
+//     DEBUG_VIEW_FBM         fBm * 0.5 + 0.5        DEBUG_VIEW_NORMAL     N * 0.5 + 0.5
+//     DEBUG_VIEW_TURBULENCE  turbulence             DEBUG_VIEW_ALBEDO     sRGB(albedo after layers)
+//     DEBUG_VIEW_MARBLE      marble                 DEBUG_VIEW_ROUGHNESS  roughness after layers
+//     DEBUG_VIEW_HEIGHT      clamp(2 h + 0.5, 0, 1) DEBUG_VIEW_METALLIC   metallic after layers
+//     DEBUG_VIEW_RELIEF      the relief colour mask
+//   (DEBUG_VIEW_FINAL is the lit image: the caller does not ask for a view.)
+// Reference: the debug channels of KhronosGroup/glTF-Sample-Viewer (source/Renderer/shaders).
+
+#ifndef MATERIAL_DEBUG_VIEWS_GLSL
+#define MATERIAL_DEBUG_VIEWS_GLSL
+
+#include "common/color.glsl"
+#include "noise/field.glsl"
+#include "material/surface-point.glsl"
+
+vec3 debugViewColor(NoiseField field, vec4 height, SurfacePoint s, float relief) {
+#if DEBUG_VIEW == DEBUG_VIEW_FBM
+  return vec3(field.fbm.x * 0.5 + 0.5);
+#elif DEBUG_VIEW == DEBUG_VIEW_TURBULENCE
+  return vec3(field.turbulence.x);
+#elif DEBUG_VIEW == DEBUG_VIEW_MARBLE
+  return vec3(field.marble.x);
+#elif DEBUG_VIEW == DEBUG_VIEW_HEIGHT
+  return vec3(clamp(height.x * 2.0 + 0.5, 0.0, 1.0));
+#elif DEBUG_VIEW == DEBUG_VIEW_NORMAL
+  return s.N * 0.5 + 0.5;
+#elif DEBUG_VIEW == DEBUG_VIEW_ALBEDO
+  return linearToSrgb(s.albedo);
+#elif DEBUG_VIEW == DEBUG_VIEW_ROUGHNESS
+  return vec3(s.roughness);
+#elif DEBUG_VIEW == DEBUG_VIEW_METALLIC
+  return vec3(s.metallic);
+#elif DEBUG_VIEW == DEBUG_VIEW_RELIEF
+  return vec3(relief);
+#else
+  return vec3(0.0);
+#endif
+}
+
+#endif

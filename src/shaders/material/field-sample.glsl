@@ -1,0 +1,56 @@
+// material/field-sample.glsl -- where and how a fragment samples the one noise field that every
+// procedural layer reads (thesis chapter 3).
+//
+//   noiseSpacePosition(model, world, uv0)  the point before scale, offset, seed and flow:
+//                                          NOISE_SPACE_OBJECT (the normalised model frame),
+//                                          NOISE_SPACE_WORLD or NOISE_SPACE_UV (uv0, 0)
+//   noiseFootprint(p)                      one pixel's size in the space of p with BAND_LIMIT
+//                                          (max of the two screen derivatives), else 0 (off)
+//   marbleAxis()                           the unit axis MARBLE_AXIS selects
+//   sampleNoiseField(p, np, footprint)     the field with its analytic gradients where
+//                                          NOISE_GRADIENT asks for them, else values only
+// Reference: noise/field.glsl; band-limiting after Norton, Rockwood and Skolmoski, "Clamping",
+//   SIGGRAPH 1982 (see noise/fractal.glsl).
+
+#ifndef MATERIAL_FIELD_SAMPLE_GLSL
+#define MATERIAL_FIELD_SAMPLE_GLSL
+
+#include "noise/field.glsl"
+
+vec3 noiseSpacePosition(vec3 modelPosition, vec3 worldPosition, vec2 uv0) {
+#if NOISE_SPACE == NOISE_SPACE_UV
+  return vec3(uv0, 0.0);
+#elif NOISE_SPACE == NOISE_SPACE_WORLD
+  return worldPosition;
+#else
+  return modelPosition;
+#endif
+}
+
+float noiseFootprint(vec3 p) {
+#ifdef BAND_LIMIT
+  return max(length(dFdx(p)), length(dFdy(p)));
+#else
+  return 0.0;
+#endif
+}
+
+vec3 marbleAxis() {
+#if MARBLE_AXIS == MARBLE_AXIS_Y
+  return vec3(0.0, 1.0, 0.0);
+#elif MARBLE_AXIS == MARBLE_AXIS_Z
+  return vec3(0.0, 0.0, 1.0);
+#else
+  return vec3(1.0, 0.0, 0.0);
+#endif
+}
+
+NoiseField sampleNoiseField(vec3 p, NoiseParams np, float footprint) {
+#ifdef NOISE_GRADIENT
+  return noiseField(p, np, footprint);
+#else
+  return noiseFieldValue(p, np, footprint);
+#endif
+}
+
+#endif

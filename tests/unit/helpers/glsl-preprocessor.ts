@@ -1,0 +1,169 @@
+// A small model of the GLSL ES 3.00 preprocessor's conditionals, for tests that ask which
+// source lines a set of defines compiles: #define / #undef (object-like macros), #if / #ifdef /
+// #ifndef / #elif / #else / #endif, and #if expressions of integers, macros, `defined`, ! && ||
+// == != < > <= >= and parentheses. As in GLSL ES (section 3.4), an identifier that is not a
+// macro is an error, not 0: a misspelt constant throws.
+
+export type MacroValue = string | number | boolean;
+
+const TOKEN = /\s*(defined|[A-Za-z_]\w*|\d+|==|!=|<=|>=|&&|\|\||[()!<>])/y;
+
+function tokenize(expr: string): string[] {
+  const out: string[] = [];
+  TOKEN.lastIndex = 0;
+  let m: RegExpExecArray | null;
+  while (TOKEN.lastIndex < expr.length && (m = TOKEN.exec(expr))) out.push(m[1]);
+  if (expr.slice(TOKEN.lastIndex).trim()) throw new Error(`cannot parse #if expression: ${expr}`);
+  return out;
+}
+
+/** Evaluates a #if expression; `macros` maps names to their replacement text. */
+export function evaluateCondition(expr: string, macros: ReadonlyMap<string, string>): number {
+  const tokens = tokenize(expr);
+  let i = 0;
+  const peek = (): string | undefined => tokens[i];
+  const next = (): string => {
+    const t = tokens[i++];
+    if (t === undefined) throw new Error(`unexpected end of #if expression: ${expr}`);
+    return t;
+  };
+  const value = (name: string, depth: number): number => {
+    if (/^\d+$/.test(name)) return Number(name);
+    const text = macros.get(name);
+    if (text === undefined) throw new Error(`undefined identifier ${name} in #if ${expr}`);
+    if (depth > 20) throw new Error(`recursive macro ${name}`);
+    const t = text.trim();
+    return /^[A-Za-z_]\w*$/.test(t) ? value(t, depth + 1) : evaluateCondition(t, macros);
+  };
+  const primary = (): number => {
+    const t = next();
+    if (t === '(') {
+      const v = or();
+      if (next() !== ')') throw new Error(`missing ) in #if ${expr}`);
+      return v;
+    }
+    if (t === '!') return primary() ? 0 : 1;
+    if (t === 'defined') {
+      const paren = peek() === '(';
+      if (paren) next();
+      const name = next();
+      if (paren && next() !== ')') throw new Error(`missing ) in #if ${expr}`);
+      return macros.has(name) ? 1 : 0;
+    }
+    return value(t, 0);
+  };
+  const relational = (): number => {
+    let v = primary();
+    for (let op = peek(); op === '<' || op === '>' || op === '<=' || op === '>='; op = peek()) {
+      next();
+      const r = primary();
+      v = Number(op === '<' ? v < r : op === '>' ? v > r : op === '<=' ? v <= r : v >= r);
+    }
+    return v;
+  };
+  const equality = (): number => {
+    let v = relational();
+    for (let op = peek(); op === '==' || op === '!='; op = peek()) {
+      next();
+      const r = relational();
+      v = Number(op === '==' ? v === r : v !== r);
+    }
+    return v;
+  };
+  const and = (): number => {
+    let v = equality();
+    while (peek() === '&&') {
+      next();
+      const r = equality();
+      v = Number(v !== 0 && r !== 0);
+    }
+    return v;
+  };
+  const or = (): number => {
+    let v = and();
+    while (peek() === '||') {
+      next();
+      const r = and();
+      v = Number(v !== 0 || r !== 0);
+    }
+    return v;
+  };
+  const result = or();
+  if (i !== tokens.length) throw new Error(`trailing tokens in #if ${expr}`);
+  return result;
+}
+
+interface Frame {
+  /** this group's lines are compiled */
+  active: boolean;
+  /** some branch of this #if group has been taken */
+  taken: boolean;
+  /** the enclosing group is active */
+  parent: boolean;
+}
+
+/**
+ * The lines of `code` (directives removed) that the preprocessor keeps with `defines`
+ * (false: not defined; true: defined as 1), in order.
+ */
+export function activeLines(code: string, defines: Readonly<Record<string, MacroValue>>): string[] {
+  const macros = new Map<string, string>();
+  for (const [k, v] of Object.entries(defines)) if (v !== false) macros.set(k, v === true ? '1' : String(v));
+  const stack: Frame[] = [];
+  const active = (): boolean => stack.length === 0 || stack[stack.length - 1].active;
+  const out: string[] = [];
+  for (const raw of code.split('\n')) {
+    const line = raw.replace(/\/\/.*$/, '');
+    const d = /^\s*#\s*(\w+)\s*(.*)$/.exec(line);
+    if (!d) {
+      if (active()) out.push(raw);
+      continue;
+    }
+    const [, directive, rest] = d;
+    const arg = rest.trim();
+    switch (directive) {
+      case 'if':
+      case 'ifdef':
+      case 'ifndef': {
+        const parent = active();
+        const cond = !parent
+          ? false
+          : directive === 'if'
+            ? evaluateCondition(arg, macros) !== 0
+            : macros.has(arg) === (directive === 'ifdef');
+        stack.push({ active: parent && cond, taken: cond, parent });
+        break;
+      }
+      case 'elif': {
+        const f = stack[stack.length - 1];
+        const cond = f.parent && !f.taken && evaluateCondition(arg, macros) !== 0;
+        f.active = cond;
+        f.taken = f.taken || cond;
+        break;
+      }
+      case 'else': {
+        const f = stack[stack.length - 1];
+        f.active = f.parent && !f.taken;
+        f.taken = true;
+        break;
+      }
+      case 'endif':
+        stack.pop();
+        break;
+      case 'define':
+        if (active()) {
+          const m = /^(\w+)\s*(.*)$/.exec(arg);
+          if (!m) throw new Error(`bad #define ${arg}`);
+          macros.set(m[1], m[2] === '' ? '' : m[2]);
+        }
+        break;
+      case 'undef':
+        if (active()) macros.delete(arg);
+        break;
+      default:
+        if (active()) out.push(raw); // #version, #extension, #error, #pragma
+    }
+  }
+  if (stack.length) throw new Error('unterminated #if');
+  return out;
+}
