@@ -1,5 +1,7 @@
-// Every .glsl file under src/shaders, as text keyed by its path relative to src/shaders
-// ("noise/perlin.glsl"). Vite inlines them at build time.
+// The shader library the app ships: every .glsl file under src/shaders, as text keyed by its
+// path relative to src/shaders ("noise/perlin.glsl"). Vite inlines them at build time.
+// Only what an entry point reaches belongs there (tests/unit/render/shader-sources.test.ts
+// checks every file and every function); GLSL that only tests use lives in tests/glsl.
 
 const modules = import.meta.glob('../shaders/**/*.glsl', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 

@@ -27,21 +27,21 @@
 #define BRDF_BLINN_PHONG_GLSL
 
 vec3 blinnPhong(vec3 N, vec3 V, vec3 L, vec3 albedo, float shininess, float specularStrength) {
-    float NdotL = max(dot(N, L), 0.0);
-    if (NdotL <= 0.0) {
-        return vec3(0.0);
-    }
-    vec3 H = normalize(V + L);
-    float NdotH = max(dot(N, H), 0.0);
-    vec3 diffuse = albedo * NdotL;
-    vec3 specular = vec3(specularStrength * pow(NdotH, shininess));
-    return diffuse + specular;
+  float NdotL = max(dot(N, L), 0.0);
+  if (NdotL <= 0.0) {
+    return vec3(0.0);
+  }
+  vec3 H = normalize(V + L);
+  float NdotH = max(dot(N, H), 0.0);
+  vec3 diffuse = albedo * NdotL;
+  vec3 specular = vec3(specularStrength * pow(NdotH, shininess));
+  return diffuse + specular;
 }
 
 float shininessFromRoughness(float roughness) {
-    float r2 = roughness * roughness;
-    float a2 = max(r2 * r2, 1e-4);
-    return clamp(2.0 / a2 - 2.0, 1.0, 2048.0);
+  float r2 = roughness * roughness;
+  float a2 = max(r2 * r2, 1e-4);
+  return clamp(2.0 / a2 - 2.0, 1.0, 2048.0);
 }
 
 #endif // BRDF_BLINN_PHONG_GLSL

@@ -31,25 +31,25 @@
 #include "brdf/geometry.glsl"
 
 vec3 cookTorrance(vec3 N, vec3 V, vec3 L, vec3 albedo, float metallic, float roughness) {
-    float NdotL = max(dot(N, L), 0.0);
-    if (NdotL <= 0.0) {
-        return vec3(0.0);
-    }
-    vec3 H = normalize(V + L);
-    float NdotV = max(dot(N, V), 0.0);
-    float NdotH = max(dot(N, H), 0.0);
-    float VdotH = max(dot(V, H), 0.0);
+  float NdotL = max(dot(N, L), 0.0);
+  if (NdotL <= 0.0) {
+    return vec3(0.0);
+  }
+  vec3 H = normalize(V + L);
+  float NdotV = max(dot(N, V), 0.0);
+  float NdotH = max(dot(N, H), 0.0);
+  float VdotH = max(dot(V, H), 0.0);
 
-    vec3 F0 = F0_metallic(albedo, metallic);
-    vec3 F = F_Schlick(VdotH, F0);
-    float D = D_GGX(NdotH, roughness);
-    float G = G_Smith(NdotV, NdotL, roughness);
+  vec3 F0 = F0_metallic(albedo, metallic);
+  vec3 F = F_Schlick(VdotH, F0);
+  float D = D_GGX(NdotH, roughness);
+  float G = G_Smith(NdotV, NdotL, roughness);
 
-    vec3 specular = (D * G * F) / (4.0 * NdotV * NdotL + EPSILON);
-    vec3 kD = (vec3(1.0) - F) * (1.0 - metallic);
-    vec3 diffuse = kD * albedo / PI;
+  vec3 specular = (D * G * F) / (4.0 * NdotV * NdotL + EPSILON);
+  vec3 kD = (vec3(1.0) - F) * (1.0 - metallic);
+  vec3 diffuse = kD * albedo / PI;
 
-    return (diffuse + specular) * NdotL;
+  return (diffuse + specular) * NdotL;
 }
 
 #endif // BRDF_COOK_TORRANCE_GLSL

@@ -1,8 +1,8 @@
 // brdf/distribution.glsl — normal distribution function (NDF) of the microfacets.
 //
-// float D_GGX(float NdotH, float roughness)
-//   in:  NdotH      cosine between surface normal and half vector, in [0,1]
-//        roughness  perceptual roughness in [0,1]; alpha = roughness^2
+// float D_GGX(float NdotH, float perceptualRoughness)
+//   in:  NdotH                cosine between surface normal and half vector, in [0,1]
+//        perceptualRoughness  perceptual roughness in [0,1]; alpha = perceptualRoughness^2
 //   out: D = a^2 / (PI * (NdotH^2 (a^2 - 1) + 1)^2), normalised so that
 //        the hemisphere integral of D(h) (n.h) dw equals 1
 //
@@ -18,12 +18,12 @@
 
 #include "common/constants.glsl"
 
-float D_GGX(float NdotH, float roughness) {
-    float a = roughness * roughness;
-    float a2 = a * a;
-    float NdotH2 = NdotH * NdotH;
-    float denom = NdotH2 * (a2 - 1.0) + 1.0;
-    return a2 / (PI * denom * denom);
+float D_GGX(float NdotH, float perceptualRoughness) {
+  float a = perceptualRoughness * perceptualRoughness;
+  float a2 = a * a;
+  float NdotH2 = NdotH * NdotH;
+  float denom = NdotH2 * (a2 - 1.0) + 1.0;
+  return a2 / (PI * denom * denom);
 }
 
 #endif // BRDF_DISTRIBUTION_GLSL

@@ -18,14 +18,14 @@
 #define BRDF_FRESNEL_GLSL
 
 vec3 F_Schlick(float VdotH, vec3 f0) {
-    float m = clamp(1.0 - VdotH, 0.0, 1.0);
-    float m2 = m * m;
-    float m5 = m2 * m2 * m;
-    return f0 + (vec3(1.0) - f0) * m5;
+  float m = clamp(1.0 - VdotH, 0.0, 1.0);
+  float m2 = m * m;
+  float m5 = m2 * m2 * m;
+  return f0 + (vec3(1.0) - f0) * m5;
 }
 
 vec3 F0_metallic(vec3 albedo, float metallic) {
-    return mix(vec3(0.04), albedo, metallic);
+  return mix(vec3(0.04), albedo, metallic);
 }
 
 #endif // BRDF_FRESNEL_GLSL

@@ -21,13 +21,13 @@
 #define BRDF_GEOMETRY_GLSL
 
 float G_SchlickGGX(float NdotX, float k) {
-    return NdotX / (NdotX * (1.0 - k) + k);
+  return NdotX / (NdotX * (1.0 - k) + k);
 }
 
 float G_Smith(float NdotV, float NdotL, float roughness) {
-    float r = roughness + 1.0;
-    float k = (r * r) / 8.0;
-    return G_SchlickGGX(NdotV, k) * G_SchlickGGX(NdotL, k);
+  float r = roughness + 1.0;
+  float k = (r * r) / 8.0;
+  return G_SchlickGGX(NdotV, k) * G_SchlickGGX(NdotL, k);
 }
 
 #endif // BRDF_GEOMETRY_GLSL
