@@ -1,24 +1,19 @@
-// The thesis' direct lighting: four point lights, radiance = colour · intensity / d²
-// (no range cut-off, no shadows), summed through the selected BRDF, plus a constant ambient
-// term = strength · albedo · AO. Reference: LearnOpenGL, "PBR / Lighting"; thesis chapter 2.
+// lighting/point-lights.glsl -- the thesis' direct lighting: four point lights,
+// radiance = colour · intensity / d² (no range cut-off, no shadows), summed through the BRDF
+// SHADING selects (SHADING_PBR: Cook-Torrance, SHADING_PHONG: Blinn-Phong).
+//
+//   shadePointLights(s, on, position, colour, intensity) -> outgoing radiance at s towards s.V
+// The constant ambient term (strength · albedo · AO) is added by the caller.
+// Reference: LearnOpenGL, "PBR / Lighting"; thesis chapter 2.
 
 #ifndef LIGHTING_POINT_LIGHTS_GLSL
 #define LIGHTING_POINT_LIGHTS_GLSL
 
 #include "brdf/cook-torrance.glsl"
 #include "brdf/blinn-phong.glsl"
+#include "material/surface-point.glsl"
 
 #define LIGHT_COUNT 4
-
-struct SurfacePoint {
-  vec3 position; // world
-  vec3 N;        // unit shading normal
-  vec3 V;        // unit, towards the eye
-  vec3 albedo;   // linear
-  float metallic;
-  float roughness; // perceptual
-  float ao;
-};
 
 // Radiance arriving at P from light i (inverse-square falloff).
 vec3 pointLightRadiance(vec3 lightPosition, vec3 lightColor, float intensity, vec3 P, out vec3 L) {

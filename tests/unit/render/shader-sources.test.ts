@@ -62,6 +62,16 @@ describe('the shipped shader sources', () => {
     expect(dead).toEqual([]);
   });
 
+  it('every assembled program defines each struct and each function signature once', () => {
+    for (const e of ENTRIES) {
+      const code = stripComments(resolveIncludes(e, SHADER_SOURCES).code);
+      const structs = [...code.matchAll(/^\s*struct\s+(\w+)/gm)].map((m) => m[1]);
+      expect(structs.filter((n, i) => structs.indexOf(n) !== i), e).toEqual([]);
+      const signatures = [...code.matchAll(/^[A-Za-z_]\w*\s+([A-Za-z_]\w*)\s*\(([^;{)]*)\)\s*\{/gm)].map((m) => `${m[1]}(${m[2].replace(/\s+/g, ' ').trim()})`);
+      expect(signatures.filter((n, i) => signatures.indexOf(n) !== i), e).toEqual([]);
+    }
+  });
+
   it('the reachability check sees a dead function and a dead chunk', () => {
     const code = 'float used(float x) {\n  return x;\n}\nfloat unused(float x) {\n  return used(x);\n}\nvoid main() {\n  float y = used(1.0);\n}\n';
     expect([...reachedFunctions(code)].sort()).toEqual(['main', 'used']);
