@@ -52,42 +52,19 @@ export function evaluateCondition(expr: string, macros: ReadonlyMap<string, stri
     }
     return value(t, 0);
   };
-  const relational = (): number => {
-    let v = primary();
-    for (let op = peek(); op === '<' || op === '>' || op === '<=' || op === '>='; op = peek()) {
+  /** A left-associative level of binary operators over `operand`. */
+  const level = (operand: () => number, ops: Record<string, (a: number, b: number) => boolean>) => (): number => {
+    let v = operand();
+    for (let op = peek(); op !== undefined && op in ops; op = peek()) {
       next();
-      const r = primary();
-      v = Number(op === '<' ? v < r : op === '>' ? v > r : op === '<=' ? v <= r : v >= r);
+      v = Number(ops[op](v, operand()));
     }
     return v;
   };
-  const equality = (): number => {
-    let v = relational();
-    for (let op = peek(); op === '==' || op === '!='; op = peek()) {
-      next();
-      const r = relational();
-      v = Number(op === '==' ? v === r : v !== r);
-    }
-    return v;
-  };
-  const and = (): number => {
-    let v = equality();
-    while (peek() === '&&') {
-      next();
-      const r = equality();
-      v = Number(v !== 0 && r !== 0);
-    }
-    return v;
-  };
-  const or = (): number => {
-    let v = and();
-    while (peek() === '||') {
-      next();
-      const r = and();
-      v = Number(v !== 0 || r !== 0);
-    }
-    return v;
-  };
+  const relational = level(primary, { '<': (a, b) => a < b, '>': (a, b) => a > b, '<=': (a, b) => a <= b, '>=': (a, b) => a >= b });
+  const equality = level(relational, { '==': (a, b) => a === b, '!=': (a, b) => a !== b });
+  const and = level(equality, { '&&': (a, b) => a !== 0 && b !== 0 });
+  const or: () => number = level(and, { '||': (a, b) => a !== 0 || b !== 0 });
   const result = or();
   if (i !== tokens.length) throw new Error(`trailing tokens in #if ${expr}`);
   return result;
