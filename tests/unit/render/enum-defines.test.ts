@@ -1,13 +1,16 @@
 import { describe, expect, it } from 'vitest';
 import { loadShaderSources } from '../../shader-sources';
 import { activeLines, type MacroValue } from '../helpers/glsl-preprocessor';
-import { PARAMS, enumIndex, type EnumParam, type ParamDef } from '../../../src/params/schema';
+import { PARAMS as SCHEMA_PARAMS, enumIndex, type EnumParam, type ParamDef } from '../../../src/params/schema';
 import {
   ALPHA_MODES, ENUM_CONSTANTS, alphaModeConstants, constantName, constantPrefix, enumConstants,
 } from '../../../src/render/enum-defines';
 import { resolveIncludes } from '../../../src/render/include';
 
 type DefinedEnum = EnumParam & { define: string };
+
+/** The schema as plain parameter definitions (ids as strings), so tests can build variants of it. */
+const PARAMS: readonly ParamDef[] = SCHEMA_PARAMS;
 
 const ENUMS = PARAMS.filter((p): p is DefinedEnum => p.type === 'enum' && p.define !== undefined);
 /** Every define that carries an enum index: the schema's and the renderer's ALPHA_MODE. */
