@@ -4,6 +4,7 @@
 
 import { PARAMS } from '../params/schema';
 import type { Defines } from './program-cache';
+import { ENUM_CONSTANTS } from './enum-defines';
 
 const definesWhere = (pick: (p: (typeof PARAMS)[number]) => boolean | undefined): string[] =>
   PARAMS.filter((p) => pick(p) && p.define).map((p) => p.define!);
@@ -16,8 +17,8 @@ export const PROCEDURAL_KEYS: ReadonlySet<string> = new Set(definesWhere((p) => 
 
 export function withDerivedDefines(d: Defines): Defines {
   const out = { ...d };
-  const debug = Number(out.DEBUG_VIEW ?? 0) > 0;
-  const study = Number(out.STUDY ?? 0) > 0;
+  const debug = out.DEBUG_VIEW !== undefined && out.DEBUG_VIEW !== ENUM_CONSTANTS.DEBUG_VIEW_FINAL;
+  const study = out.STUDY !== undefined && out.STUDY !== ENUM_CONSTANTS.STUDY_NONE;
   const anyLayer = study || LAYER_DEFINES.some((k) => out[k] === true);
   if (!anyLayer && !debug) {
     // Nothing reads the noise: drop every procedural switch so all such variants share one program.
@@ -25,6 +26,6 @@ export function withDerivedDefines(d: Defines): Defines {
     return out;
   }
   out.PROCEDURAL = true;
-  if (out.BUMP_LAYER === true && Number(out.BUMP_METHOD ?? 0) === 0) out.NOISE_GRADIENT = true;
+  if (out.BUMP_LAYER === true && (out.BUMP_METHOD ?? ENUM_CONSTANTS.BUMP_METHOD_ANALYTIC) === ENUM_CONSTANTS.BUMP_METHOD_ANALYTIC) out.NOISE_GRADIENT = true;
   return out;
 }

@@ -13,12 +13,12 @@ import { frameUniforms, hexToSrgb, paramDefines, uploadFrameUniforms, type Frame
 import { SHADER_SOURCES } from './shader-sources';
 import { withDerivedDefines } from './procedural-defines';
 import { variantKey } from './include';
+import { ALPHA_MODES } from './enum-defines';
 import type { StudyScene } from './water-scene';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
 
-const ALPHA_MODES = { OPAQUE: 0, MASK: 1, BLEND: 2 } as const;
 
 /** The glTF material's texture slots: their #define stem, uniform stem and texture unit (index). */
 function materialTextures(m: GpuMaterial): { define: string; uniform: string; texture: GpuTexture | null }[] {

@@ -12,7 +12,8 @@
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Page } from '@playwright/test';
-import { resolveIncludes } from '../../src/render/include';
+import { resolveIncludes, withDefines } from '../../src/render/include';
+import { ENUM_CONSTANTS } from '../../src/render/enum-defines';
 
 export const repoRoot = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 
@@ -48,7 +49,8 @@ export function evalFragment(spec: FragmentSpec, sources: Readonly<Record<string
     '  }',
     '}',
   ].join('\n');
-  return resolveIncludes(entry, { ...sources, [entry]: text }).code;
+  // The app's program cache prepends the enums' named constants to every program; so do we.
+  return withDefines(resolveIncludes(entry, { ...sources, [entry]: text }), ENUM_CONSTANTS).code;
 }
 
 export interface GpuProgram {
@@ -259,7 +261,8 @@ export function evalWideFragment(spec: WideFragmentSpec, sources: Readonly<Recor
     '  }',
     '}',
   ].join('\n');
-  return resolveIncludes(entry, { ...sources, [entry]: text }).code;
+  // The app's program cache prepends the enums' named constants to every program; so do we.
+  return withDefines(resolveIncludes(entry, { ...sources, [entry]: text }), ENUM_CONSTANTS).code;
 }
 
 /**

@@ -15,7 +15,6 @@ import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import * as N from '../../src/math/noise';
-import { PARAMS } from '../../src/params/schema';
 import { compare, evalFragment, evaluateOnGpu, loadShaderSources, range, repoRoot, type Stats } from './gpu-eval';
 
 const f32 = Math.fround;
@@ -212,18 +211,7 @@ const EXTRA = {
 const OUR_MODES = [...MIRROR.map((c) => c.glsl), ...Object.values(EXTRA)];
 const extraMode = (k: keyof typeof EXTRA): number => MIRROR.length + Object.keys(EXTRA).indexOf(k);
 
-// noise/field.glsl's fieldFractal may compare `kind` with the named constants of the fractal
-// enums (FRACTAL_TURBULENCE, FRACTAL_FBM, FRACTAL_MARBLE: the option's index), which the app's
-// program cache prepends to every program. These programs are built here, so they get the same
-// constants from the schema, each guarded in case a chunk defines it too.
-const FRACTAL_ENUM = PARAMS.find((d) => d.id === 'dirtFractal');
-if (FRACTAL_ENUM?.type !== 'enum') throw new Error('dirtFractal: not an enum parameter');
-const ENUM_CONSTANTS_GLSL = FRACTAL_ENUM.options
-  .map((o) => `FRACTAL_${o.value.toUpperCase().replace(/[^A-Z0-9]/g, '_')}`)
-  .map((name, i) => `#ifndef ${name}\n#define ${name} ${i}\n#endif`)
-  .join('\n');
 const TEST_CHUNKS = {
-  'test/enum-constants.glsl': ENUM_CONSTANTS_GLSL,
   'test/noise-octaves-8.glsl': '#define NOISE_OCTAVES 8',
 };
 
@@ -265,11 +253,11 @@ test.beforeAll(async ({ browser }) => {
   const sources = loadShaderSources();
   const glslNoise = (f: string): string => readFileSync(join(repoRoot, 'node_modules', 'glsl-noise', f), 'utf8');
   const oursFs = evalFragment(
-    { includes: ['test/enum-constants.glsl', 'noise/simplex.glsl', 'noise/fractal-variants.glsl', 'noise/field.glsl'], modes: OUR_MODES },
+    { includes: ['noise/simplex.glsl', 'noise/fractal-variants.glsl', 'noise/field.glsl'], modes: OUR_MODES },
     { ...sources, ...TEST_CHUNKS },
   );
   const field8Fs = evalFragment(
-    { includes: ['test/enum-constants.glsl', 'test/noise-octaves-8.glsl', 'noise/field.glsl'], modes: FIELD8_MODES },
+    { includes: ['test/noise-octaves-8.glsl', 'noise/field.glsl'], modes: FIELD8_MODES },
     { ...sources, ...TEST_CHUNKS },
   );
   // The reference files as they are, each in its own program (they define mod289 etc. too).
