@@ -27,9 +27,27 @@ export function pageScripts(html) {
   return out;
 }
 
+/**
+ * The scripts plus every chunk they import statically (`import"./x.js"`, `from"./x.js"`; not
+ * `import("./x.js")`): Vite lists those as modulepreloads anyway, this only makes sure.
+ */
+function withStaticImports(dist, scripts) {
+  const seen = new Set();
+  const visit = (file) => {
+    if (seen.has(file) || !file.endsWith('.js')) return;
+    seen.add(file);
+    const code = readFileSync(join(dist, file), 'utf8');
+    for (const [, spec] of code.matchAll(/\bimport\s*(?:[\w$*{},\s]+?\s*from\s*)?["'](\.{1,2}\/[^"']+)["']/g)) {
+      visit(join(dirname(file), spec).replace(/\\/g, '/'));
+    }
+  };
+  scripts.forEach(visit);
+  return seen;
+}
+
 /** Sizes of every .js / .wasm in dist/assets, each marked first paint (index.html) or not. */
 export function measure(dist = join(root, 'dist')) {
-  const firstPaint = new Set(pageScripts(readFileSync(join(dist, 'index.html'), 'utf8')));
+  const firstPaint = withStaticImports(dist, pageScripts(readFileSync(join(dist, 'index.html'), 'utf8')));
   // The example host page's own scripts are not lazy, but they are not the app's first paint either.
   const otherPage = new Map(
     readdirSync(dist)

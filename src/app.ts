@@ -13,7 +13,7 @@ import { isAnimated } from './params/animation';
 import { ParamStore } from './params/store';
 import { num } from './params/schema';
 import type { Asset } from './gltf/asset';
-import { loadModel, type ModelSource } from './gltf/load';
+import { loadModel, type ModelFiles, type ModelSource } from './gltf/load';
 import { readPixelsToPng } from './render/screenshot';
 
 export type AppState = 'loading' | 'ready' | 'error';
@@ -122,7 +122,7 @@ export class App {
     const run = async (): Promise<void> => {
       this.options.onState?.('loading');
       try {
-        const asset = await loadModel(source, { onProgress: this.options.onProgress });
+        const { asset, files } = await loadModel(source, { onProgress: this.options.onProgress });
         const images = await decodeImages(asset);
         if (this.lost) throw new Error('the WebGL context is lost; the model will be shown when it is restored');
         const next = new GpuModel(this.gl, asset, images);
@@ -136,7 +136,7 @@ export class App {
         await this.nextFrame();
         this.options.onWarnings?.(asset.warnings);
         this.options.onState?.('ready');
-        if ((this.options.validate ?? isUserModel)(source)) void this.reportValidator(source, asset);
+        if ((this.options.validate ?? isUserModel)(source)) void this.reportValidator(files, asset);
       } catch (e) {
         const message = e instanceof Error ? e.message : String(e);
         this.lastError = message;
@@ -156,11 +156,11 @@ export class App {
    * The Khronos validator's findings, shown as warnings once it has run (lazily loaded, in the
    * background: the model is already on screen).
    */
-  private async reportValidator(source: ModelSource, asset: Asset): Promise<void> {
+  private async reportValidator(files: ModelFiles, asset: Asset): Promise<void> {
     this.busy++;
     try {
       const { validatorWarnings } = await import('./gltf/validator-report');
-      const found = await validatorWarnings(source);
+      const found = await validatorWarnings(files);
       if (!found.length || this.asset !== asset) return;
       asset.warnings.push(...found);
       this.options.onWarnings?.(asset.warnings);

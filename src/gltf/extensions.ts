@@ -3,7 +3,21 @@
 // that declare the matching extension.
 
 import type { Extension } from '@gltf-transform/core';
-import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
+import {
+  EXTMeshGPUInstancing,
+  EXTMeshoptCompression,
+  EXTTextureAVIF,
+  EXTTextureWebP,
+  KHRAccessorFloat16,
+  KHRAccessorFloat64,
+  KHRDracoMeshCompression,
+  KHRMaterialsEmissiveStrength,
+  KHRMaterialsPBRSpecularGlossiness,
+  KHRMeshPrimitiveRestart,
+  KHRMeshQuantization,
+  KHRNodeVisibility,
+  KHRTextureTransform,
+} from '@gltf-transform/extensions';
 import { ModelError } from './asset';
 import type { GltfJson } from './gltf-json';
 
@@ -11,18 +25,36 @@ export const DRACO = 'KHR_draco_mesh_compression';
 export const MESHOPT = 'EXT_meshopt_compression';
 
 /**
- * Extensions gltf-transform can read but Patina cannot honour. Not registering them makes
- * gltf-transform fall back to the core data (e.g. the PNG next to a KTX2 texture).
+ * The extensions Patina reads, and only those: each one registered costs bundle size, and an
+ * extension that is read but not honoured would hide the "was ignored" warning. Any other
+ * optional extension is ignored with a warning; a required one refuses the file.
+ */
+export const READ_EXTENSIONS: (typeof Extension)[] = [
+  KHRDracoMeshCompression, // geometry: decoded by the lazily loaded Draco decoder
+  EXTMeshoptCompression, // geometry: decoded by the lazily loaded meshopt decoder
+  KHRMeshQuantization, // integer attributes, dequantized in geometry.ts
+  KHRAccessorFloat16, // half-float accessors (where the browser has Float16Array)
+  KHRAccessorFloat64, // double accessors
+  KHRMeshPrimitiveRestart, // restart indices in strips and fans (flatten.ts)
+  EXTMeshGPUInstancing, // instances merged into one primitive (flatten.ts)
+  KHRNodeVisibility, // hidden nodes are not drawn (flatten.ts)
+  KHRTextureTransform, // UV offset, rotation, scale (materials.ts)
+  EXTTextureWebP, // WebP image sources
+  EXTTextureAVIF, // AVIF image sources
+  KHRMaterialsEmissiveStrength, // emissive multiplier (materials.ts)
+  KHRMaterialsPBRSpecularGlossiness, // shown approximately as metal-roughness (materials.ts)
+];
+
+/**
+ * Extensions Patina knows it cannot honour, with the reason a required one is refused. Not
+ * registering them makes gltf-transform fall back to the core data (e.g. the PNG next to a KTX2 texture).
  */
 const CANNOT_HONOUR: Record<string, string> = {
   KHR_texture_basisu: 'KTX2 / Basis Universal textures, which Patina cannot decode',
 };
 
-export function readableExtensions(): (typeof Extension)[] {
-  return ALL_EXTENSIONS.filter((e) => !(e.EXTENSION_NAME in CANNOT_HONOUR));
-}
-
-const READABLE = new Set(readableExtensions().map((e) => e.EXTENSION_NAME));
+/** Names of READ_EXTENSIONS. */
+export const READABLE: ReadonlySet<string> = new Set(READ_EXTENSIONS.map((e) => e.EXTENSION_NAME));
 
 function listOf(v: unknown): string[] {
   return Array.isArray(v) ? v.filter((x): x is string => typeof x === 'string') : [];

@@ -1,79 +1,46 @@
 // Public entry point of the loader: a URL or dropped files in, a CPU-side Asset out, or a
 // ModelError with a code and a sentence the page can show. Nothing else escapes.
+// The reader itself (gltf-transform, the checks, the mesh builder: build-asset.ts) is a lazy
+// chunk, downloaded while the model file is: it is not part of the page's first paint.
 
 import { ModelError } from './asset';
 import type { Asset } from './asset';
-import { flatten } from './flatten';
-import { convertMaterials } from './materials';
-import { normalise } from './normalise';
-import { readDocument } from './read';
 import { openSource, sourceName } from './sources';
+import type { OpenedSource } from './sources';
 import { makeProgress } from './types';
 import type { InputFile, LoadOptions, ModelSource } from './types';
 
 export type { InputFile, LoadOptions, ModelSource } from './types';
 
-/** Lets the browser paint the progress bar between heavy synchronous steps. */
-const breathe = () => new Promise<void>((resolve) => setTimeout(resolve, 0));
+/**
+ * The files exactly as the loader read them: the main file's bytes and a resolver that answers
+ * from what the loader already downloaded (validator-report.ts checks these, never re-fetching).
+ */
+export type ModelFiles = Pick<OpenedSource, 'name' | 'bytes' | 'resolve'>;
 
-export async function loadModel(source: ModelSource, options: LoadOptions = {}): Promise<Asset> {
+export interface LoadedModel {
+  asset: Asset;
+  files: ModelFiles;
+}
+
+export async function loadModel(source: ModelSource, options: LoadOptions = {}): Promise<LoadedModel> {
   const progress = makeProgress(options.onProgress);
-  const warnings: string[] = [];
   let name = sourceName(source);
   try {
-    const opened = await openSource(source, options, progress);
+    const [opened, { buildAsset }] = await Promise.all([openSource(source, options, progress), importReader(name)]);
     name = opened.name;
-    warnings.push(...opened.warnings);
-    const doc = await readDocument(opened, progress, warnings);
-
-    progress(0.85, 'Building meshes');
-    await breathe();
-    const { materials, images, index } = convertMaterials(doc, warnings);
-    const primitives = flatten(doc, name, index, warnings);
-    warnMissingUvSets(primitives, materials, warnings);
-
-    progress(0.95, 'Centring model');
-    await breathe();
-    const bounds = normalise(primitives);
-
-    let triangles = 0;
-    let vertices = 0;
-    for (const p of primitives) {
-      triangles += p.indices.length / 3;
-      vertices += p.positions.length / 3;
-    }
-    // Zero-area triangles draw nothing: showing them would replace the last model with an
-    // empty picture (e.g. accessors without data, which glTF reads as zeros).
-    if (!primitives.some(hasVisibleTriangle)) {
-      throw new ModelError(
-        name,
-        bounds.radius === 0
-          ? `contains no triangles to draw (all ${vertices.toLocaleString('en-US')} vertices are at the same point, so every triangle has zero area; often the file has no data for its positions)`
-          : 'contains no triangles to draw (every triangle has zero area)',
-        'NO_TRIANGLES',
-      );
-    }
-    progress(1, 'Done');
-    return { name, primitives, materials, images, bounds, triangles, vertices, warnings };
+    const asset = await buildAsset(opened, progress);
+    return { asset, files: opened };
   } catch (e) {
     throw asModelError(name, e);
   }
 }
 
-/** Whether the primitive has a triangle of non-zero area (positions already normalised to a unit sphere). */
-function hasVisibleTriangle(p: Asset['primitives'][number]): boolean {
-  const a = p.positions;
-  const idx = p.indices;
-  for (let t = 0; t + 2 < idx.length; t += 3) {
-    const i = idx[t] * 3;
-    const j = idx[t + 1] * 3;
-    const k = idx[t + 2] * 3;
-    const ux = a[j] - a[i], uy = a[j + 1] - a[i + 1], uz = a[j + 2] - a[i + 2];
-    const vx = a[k] - a[i], vy = a[k + 1] - a[i + 1], vz = a[k + 2] - a[i + 2];
-    const cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
-    if (cx * cx + cy * cy + cz * cz > 1e-18) return true;
-  }
-  return false;
+function importReader(name: string): Promise<typeof import('./build-asset')> {
+  return import('./build-asset').catch((e: unknown) => {
+    // E.g. offline after the page loaded, or a deploy replaced the hashed chunk.
+    throw new ModelError(name, `could not be read: the glTF reader failed to download (${e instanceof Error ? e.message : String(e)})`, 'FETCH');
+  });
 }
 
 /** Anything that is not already a ModelError (a bug, an out-of-memory) still reaches the page as one. */
@@ -85,26 +52,6 @@ function asModelError(file: string, e: unknown): ModelError {
   }
   const msg = e instanceof Error ? e.message : String(e);
   return new ModelError(file, `could not be read: ${msg}`, 'INVALID');
-}
-
-/** A texture on TEXCOORD_1 of a primitive that has no TEXCOORD_1 would sample garbage. */
-function warnMissingUvSets(primitives: Asset['primitives'], materials: Asset['materials'], warnings: string[]): void {
-  const uses = (m: Asset['materials'][number], set: number) =>
-    [m.baseColorTexture, m.metallicRoughnessTexture, m.normalTexture, m.occlusionTexture, m.emissiveTexture].some(
-      (t) => t !== null && t.texCoord === set,
-    );
-  const affected = new Set<string>();
-  for (const p of primitives) {
-    const m = p.material >= 0 ? materials[p.material] : null;
-    if (!m) continue;
-    if ((uses(m, 0) && !p.uv0) || (uses(m, 1) && !p.uv1)) affected.add(p.name);
-  }
-  if (affected.size) {
-    const names = [...affected].slice(0, 3).map((n) => `"${n}"`).join(', ');
-    warnings.push(
-      `${affected.size === 1 ? 'Mesh' : 'Meshes'} ${names}${affected.size > 3 ? ` and ${affected.size - 3} more` : ''} ${affected.size === 1 ? 'has' : 'have'} textures but lack the UV set they need; those textures may look wrong.`,
-    );
-  }
 }
 
 /** Files from an <input type=file> or a drop; keeps folder paths so relative URIs resolve. */

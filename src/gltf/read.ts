@@ -5,7 +5,7 @@
 import { GLB_BUFFER, Logger, WebIO } from '@gltf-transform/core';
 import type { Document } from '@gltf-transform/core';
 import { LIMITS, ModelError } from './asset';
-import { checkExtensions, declaredExtensions, decodersNeeded, loadDecoders, readableExtensions } from './extensions';
+import { checkExtensions, declaredExtensions, decodersNeeded, loadDecoders, READ_EXTENSIONS } from './extensions';
 import type { GltfJson } from './gltf-json';
 import { prepareForReader } from './prepare';
 import type { OpenedSource } from './sources';
@@ -31,7 +31,7 @@ export async function readDocument(src: OpenedSource, progress: Progress, warnin
   const deps = await loadDecoders(file, needed);
   const io = new WebIO()
     .setLogger(new Logger(Logger.Verbosity.SILENT)) // our own warnings are sentences for the page
-    .registerExtensions(readableExtensions())
+    .registerExtensions(READ_EXTENSIONS)
     .registerDependencies(deps);
 
   const jsonDoc = prepareForReader(json, buffers, images, resources, warnings);

@@ -29,9 +29,30 @@ function urlTail(url: string): string {
 }
 
 export async function openSource(source: ModelSource, options: LoadOptions, progress: Progress): Promise<OpenedSource> {
-  if (typeof source === 'string') return openUrl(source, options, progress);
+  if (typeof source === 'string') return readOnce(await openUrl(source, options, progress));
   if (!Array.isArray(source)) throw new ModelError('model', 'no model was given', 'NOT_GLTF');
-  return openFiles(source);
+  return readOnce(openFiles(source));
+}
+
+/**
+ * Each external URI is read once per opened source (a failure too is remembered): the loader
+ * asks once per distinct URI, and the validator's report, asking again, gets the same bytes
+ * instead of a second download. Keyed on the decoded URI ("a%20b.bin" and "a b.bin" are one file).
+ */
+function readOnce(src: OpenedSource): OpenedSource {
+  const read = new Map<string, Promise<Uint8Array>>();
+  return {
+    ...src,
+    resolve(uri, what, onBytes) {
+      const key = safeDecode(uri);
+      let bytes = read.get(key);
+      if (!bytes) {
+        bytes = src.resolve(uri, what, onBytes);
+        read.set(key, bytes);
+      }
+      return bytes;
+    },
+  };
 }
 
 const isModelFile = (path: string) => extension(path) === 'gltf' || extension(path) === 'glb';

@@ -2,11 +2,9 @@
 // sentences for the page's warnings (as the Khronos Sample Viewer shows the validator report).
 // The validator (~300 KB of compiled Dart) is imported only here, and this module only through
 // the dynamic import in app.ts, so it never weighs on the main bundle. It is given exactly the
-// bytes the loader used: the same main file and the same resolver for external URIs (dropped
-// files matched by relative path, or URLs fetched relative to the model's URL).
+// bytes the loader used (loadModel's `files`): nothing is read or downloaded a second time.
 
-import { openSource } from './sources';
-import type { ModelSource } from './types';
+import type { ModelFiles } from './load';
 
 /** The part of the validator's report used here (validation.schema.json in the package). */
 interface ValidatorIssue {
@@ -62,19 +60,17 @@ function loadValidator(): Promise<ValidatorModule> {
 }
 
 /**
- * Runs the Khronos validator on `source` and returns its errors and warnings as at most five
- * sentences (information and hints are left out); [] when it finds none.
+ * Runs the Khronos validator on the files the loader read (loadModel's `files`: the same main
+ * file and the same resolver, which answers from the loader's downloads) and returns its errors
+ * and warnings as at most five sentences (information and hints are left out); [] when it finds none.
  */
-export async function validatorWarnings(source: ModelSource): Promise<string[]> {
-  const [validator, opened] = await Promise.all([
-    loadValidator(),
-    openSource(source, {}, () => undefined),
-  ]);
-  const report = await validator.validateBytes(opened.bytes, {
-    uri: opened.name,
+export async function validatorWarnings(files: ModelFiles): Promise<string[]> {
+  const validator = await loadValidator();
+  const report = await validator.validateBytes(files.bytes, {
+    uri: files.name,
     writeTimestamp: false,
     maxIssues: MAX_ISSUES,
-    externalResourceFunction: (uri) => opened.resolve(uri, "resource"),
+    externalResourceFunction: (uri) => files.resolve(uri, 'resource'),
   });
   return summarise(report);
 }

@@ -37,6 +37,7 @@ const PNG_1x1 = Uint8Array.from(
   (c) => c.charCodeAt(0),
 );
 
+const loadAsset = async (...args: Parameters<typeof loadModel>): Promise<Asset> => (await loadModel(...args)).asset;
 const enc = (s: string) => new TextEncoder().encode(s);
 
 /** Expects the promise to reject with a ModelError and returns it. */
@@ -274,7 +275,7 @@ describe('vertex data', () => {
     const pos = g.accessor({ bufferView: view, byteOffset: 0, componentType: 5126, count: 3, type: 'VEC3', min: [0, 0, 0], max: [1, 1, 0] });
     const nrm = g.accessor({ bufferView: view, byteOffset: 12, componentType: 5126, count: 3, type: 'VEC3' });
     g.mesh([{ attributes: { POSITION: pos, NORMAL: nrm } }]);
-    const asset = await loadModel([g.sceneWith({ mesh: 0 }).file()]);
+    const asset = await loadAsset([g.sceneWith({ mesh: 0 }).file()]);
     const prim = asset.primitives[0];
     expectClose(worldPositions(asset, prim), [
       [0, 0, 0],
@@ -304,7 +305,7 @@ describe('vertex data', () => {
       sparse: { count: 1, indices: { bufferView: sparseIdx, componentType: 5123 }, values: { bufferView: sparseVal } },
     });
     g.mesh([{ attributes: { POSITION: pos } }]);
-    const asset = await loadModel([g.sceneWith({ mesh: 0 }).file()]);
+    const asset = await loadAsset([g.sceneWith({ mesh: 0 }).file()]);
     expectClose(worldPositions(asset, asset.primitives[0]), [
       [0, 0, 0],
       [5, 0, 0],
@@ -322,7 +323,7 @@ describe('vertex data', () => {
     const pos = g.accessor({ bufferView: pv, componentType: 5122, normalized: true, count: 3, type: 'VEC3', min: [0, 0, -32767], max: [32767, 32767, 0] });
     const nrm = g.accessor({ bufferView: nv, componentType: 5120, normalized: true, count: 3, type: 'VEC3' });
     g.mesh([{ attributes: { POSITION: pos, NORMAL: nrm } }]);
-    const asset = await loadModel([g.sceneWith({ mesh: 0 }).file()]);
+    const asset = await loadAsset([g.sceneWith({ mesh: 0 }).file()]);
     const prim = asset.primitives[0];
     expectClose(worldPositions(asset, prim), [
       [1, 0, 0],
@@ -343,7 +344,7 @@ describe('vertex data', () => {
     const pv = g.view(new Int16Array([0, 0, 0, 0, 100, 0, 0, 0, 0, 100, 0, 0]), { byteStride: 8 });
     const pos = g.accessor({ bufferView: pv, componentType: 5122, count: 3, type: 'VEC3', min: [0, 0, 0], max: [100, 100, 0] });
     g.mesh([{ attributes: { POSITION: pos } }]);
-    const asset = await loadModel([g.sceneWith({ mesh: 0, scale: [0.01, 0.01, 0.01] }).file()]);
+    const asset = await loadAsset([g.sceneWith({ mesh: 0, scale: [0.01, 0.01, 0.01] }).file()]);
     expectClose(worldPositions(asset, asset.primitives[0]), [
       [0, 0, 0],
       [1, 0, 0],
@@ -352,7 +353,7 @@ describe('vertex data', () => {
   });
 
   it('computes flat unit normals for a triangle without NORMAL', async () => {
-    const asset = await loadModel([triangleGltf().file()]);
+    const asset = await loadAsset([triangleGltf().file()]);
     expect(triples(asset.primitives[0].normals)).toEqual([
       [0, 0, 1],
       [0, 0, 1],
@@ -361,7 +362,7 @@ describe('vertex data', () => {
   });
 
   it('computes smooth normals pointing outward for an indexed cube without NORMAL', async () => {
-    const asset = await loadModel([{ name: 'cube.glb', bytes: await io().writeBinary(cubeDocument()) }]);
+    const asset = await loadAsset([{ name: 'cube.glb', bytes: await io().writeBinary(cubeDocument()) }]);
     const prim = asset.primitives[0];
     const pos = triples(prim.positions);
     triples(prim.normals).forEach((n, i) => {
@@ -375,7 +376,7 @@ describe('vertex data', () => {
     const g = triangleGltf();
     const col = g.accessor({ bufferView: g.view(new Uint8Array([255, 0, 0, 0, 0, 255, 0, 0, 0, 0, 51, 0]), { byteStride: 4 }), componentType: 5121, normalized: true, count: 3, type: 'VEC3' });
     g.json.meshes[0].primitives[0].attributes.COLOR_0 = col;
-    const asset = await loadModel([g.file()]);
+    const asset = await loadAsset([g.file()]);
     expectClose(triples(asset.primitives[0].colors!, 4), [
       [1, 0, 0, 1],
       [0, 1, 0, 1],
@@ -384,14 +385,14 @@ describe('vertex data', () => {
   });
 
   it('keeps u32 indices and widens u8 indices to Uint32Array', async () => {
-    const a32 = await loadModel([{ name: 'c.glb', bytes: await io().writeBinary(cubeDocument(new Uint32Array(CUBE_INDICES))) }]);
+    const a32 = await loadAsset([{ name: 'c.glb', bytes: await io().writeBinary(cubeDocument(new Uint32Array(CUBE_INDICES))) }]);
     expect(a32.primitives[0].indices).toBeInstanceOf(Uint32Array);
     expect(Array.from(a32.primitives[0].indices)).toEqual(CUBE_INDICES);
 
     const g = new RawGltf();
     const pos = g.positions([0, 0, 0, 1, 0, 0, 0, 1, 0]);
     g.mesh([{ attributes: { POSITION: pos }, indices: g.indices([2, 0, 1], Uint8Array) }]);
-    const a8 = await loadModel([g.sceneWith({ mesh: 0 }).file()]);
+    const a8 = await loadAsset([g.sceneWith({ mesh: 0 }).file()]);
     expect(a8.primitives[0].indices).toBeInstanceOf(Uint32Array);
     expect(Array.from(a8.primitives[0].indices)).toEqual([2, 0, 1]);
   });
@@ -400,7 +401,7 @@ describe('vertex data', () => {
     const g = new RawGltf();
     const pos = g.accessor({ bufferView: g.view(new Float32Array([0, 0, 0, NaN, 0, 0, 0, 1, 0])), componentType: 5126, count: 3, type: 'VEC3', min: [0, 0, 0], max: [1, 1, 0] });
     g.mesh([{ attributes: { POSITION: pos } }], 'Broken');
-    const err = await failure(loadModel([g.sceneWith({ mesh: 0 }).file()]));
+    const err = await failure(loadAsset([g.sceneWith({ mesh: 0 }).file()]));
     expect(err.code).toBe('INVALID');
     expect(err.message).toContain('non-finite POSITION values');
     expect(err.message).toContain('"Broken"');
@@ -412,7 +413,7 @@ describe('primitive modes', () => {
     const g = new RawGltf();
     const pos = g.positions([0, 0, 0, 0, 1, 0, 1, 0, 0, 1, 1, 0, 2, 0, 0]);
     g.mesh([{ attributes: { POSITION: pos }, mode: 5 }]);
-    const asset = await loadModel([g.sceneWith({ mesh: 0 }).file()]);
+    const asset = await loadAsset([g.sceneWith({ mesh: 0 }).file()]);
     expect(Array.from(asset.primitives[0].indices)).toEqual([0, 1, 2, 1, 3, 2, 2, 3, 4]);
     expect(asset.triangles).toBe(3);
   });
@@ -421,7 +422,7 @@ describe('primitive modes', () => {
     const g = new RawGltf();
     const pos = g.positions([0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, -1, 1, 0]);
     g.mesh([{ attributes: { POSITION: pos }, indices: g.indices([0, 1, 2, 3, 4]), mode: 6 }]);
-    const asset = await loadModel([g.sceneWith({ mesh: 0 }).file()]);
+    const asset = await loadAsset([g.sceneWith({ mesh: 0 }).file()]);
     expect(Array.from(asset.primitives[0].indices)).toEqual([1, 2, 0, 2, 3, 0, 3, 4, 0]);
     // Fans keep counter-clockwise winding: computed normals face +Z.
     expect(triples(asset.primitives[0].normals)[0]).toEqual([0, 0, 1]);
@@ -436,7 +437,7 @@ describe('primitive modes', () => {
       { attributes: { POSITION: pos }, mode: 1 },
       { attributes: { POSITION: pos }, mode: 3 },
     ]);
-    const asset = await loadModel([g.sceneWith({ mesh: 0 }).file()]);
+    const asset = await loadAsset([g.sceneWith({ mesh: 0 }).file()]);
     expect(asset.primitives).toHaveLength(1);
     expect(asset.warnings).toContain('3 point/line primitives skipped (Patina draws triangles only).');
   });
@@ -445,13 +446,13 @@ describe('primitive modes', () => {
     const g = new RawGltf();
     const pos = g.positions([0, 0, 0, 1, 0, 0, 0, 1, 0]);
     g.mesh([{ attributes: { POSITION: pos }, mode: 0 }]);
-    const err = await failure(loadModel([g.sceneWith({ mesh: 0 }).file('points.gltf')]));
+    const err = await failure(loadAsset([g.sceneWith({ mesh: 0 }).file('points.gltf')]));
     expect(err.code).toBe('NO_TRIANGLES');
     expect(err.message).toBe('points.gltf: contains no triangles to draw (only points/lines)');
   });
 
   it('refuses a file without meshes with NO_TRIANGLES', async () => {
-    const err = await failure(loadModel([{ name: 'empty.gltf', bytes: enc('{"asset":{"version":"2.0"}}') }]));
+    const err = await failure(loadAsset([{ name: 'empty.gltf', bytes: enc('{"asset":{"version":"2.0"}}') }]));
     expect(err.code).toBe('NO_TRIANGLES');
     expect(err.message).toContain('has no meshes');
   });
@@ -464,7 +465,7 @@ describe('scene graph', () => {
     g.mesh([{ attributes: { POSITION: pos } }]);
     g.json.nodes.push({ translation: [10, 0, 0], children: [1] }, { mesh: 0, translation: [0, 5, 0], scale: [2, 2, 2] });
     g.json.scenes.push({ nodes: [0] });
-    const asset = await loadModel([g.file()]);
+    const asset = await loadAsset([g.file()]);
     expectClose(worldPositions(asset, asset.primitives[0]), [
       [10, 5, 0],
       [12, 5, 0],
@@ -477,7 +478,7 @@ describe('scene graph', () => {
   it('flips the winding under a mirroring transform and keeps normals outward', async () => {
     const g = triangleGltf();
     g.json.nodes[0].scale = [-1, 1, 1];
-    const asset = await loadModel([g.file()]);
+    const asset = await loadAsset([g.file()]);
     const prim = asset.primitives[0];
     expect(Array.from(prim.indices)).toEqual([0, 2, 1]);
     expectClose(worldPositions(asset, prim), [
@@ -499,7 +500,7 @@ describe('scene graph', () => {
       .setAttribute('TANGENT', acc('VEC4', [1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1]));
     // Non-uniform mirror: x scaled by −2.
     doc.createScene().addChild(doc.createNode().setScale([-2, 1, 1]).setMesh(doc.createMesh().addPrimitive(prim)));
-    const asset = await loadModel([{ name: 'n.glb', bytes: await io().writeBinary(doc) }]);
+    const asset = await loadAsset([{ name: 'n.glb', bytes: await io().writeBinary(doc) }]);
     const p = asset.primitives[0];
     // (0.6, 0, 0.8) · diag(−1/2, 1, 1) = (−0.3, 0, 0.8), normalised.
     const len = Math.hypot(0.3, 0.8);
@@ -513,9 +514,9 @@ describe('scene graph', () => {
     g.mesh([{ attributes: { POSITION: pos } }]);
     g.json.nodes.push({ mesh: 0 }, { mesh: 0, translation: [5, 0, 0] });
     g.json.scenes.push({ nodes: [0] }, { nodes: [1] });
-    expect((await loadModel([g.file()])).primitives).toHaveLength(2);
+    expect((await loadAsset([g.file()])).primitives).toHaveLength(2);
     g.json.scene = 1;
-    const one = await loadModel([g.file()]);
+    const one = await loadAsset([g.file()]);
     expect(one.primitives).toHaveLength(1);
     expect(one.bounds.center[0]).toBeCloseTo(5.5, 6);
   });
@@ -525,7 +526,7 @@ describe('scene graph', () => {
     g.json.extensionsUsed = ['EXT_mesh_gpu_instancing'];
     const t = g.accessor({ bufferView: g.view(new Float32Array([0, 0, 0, 10, 0, 0, 20, 0, 0])), componentType: 5126, count: 3, type: 'VEC3' });
     g.json.nodes[0].extensions = { EXT_mesh_gpu_instancing: { attributes: { TRANSLATION: t } } };
-    const asset = await loadModel([g.file()]);
+    const asset = await loadAsset([g.file()]);
     expect(asset.primitives).toHaveLength(1);
     expect(asset.triangles).toBe(3);
     expect(Array.from(asset.primitives[0].indices)).toEqual([0, 1, 2, 3, 4, 5, 6, 7, 8]);
@@ -539,7 +540,7 @@ describe('scene graph', () => {
   it('refuses a node hierarchy with a loop', async () => {
     const g = triangleGltf();
     g.json.nodes = [{ mesh: 0, children: [1] }, { children: [0] }];
-    const err = await failure(loadModel([g.file()]));
+    const err = await failure(loadAsset([g.file()]));
     expect(err.code).toBe('INVALID');
     expect(err.message).toMatch(/loop|lists itself|parent/);
   });
@@ -550,7 +551,7 @@ describe('normalisation', () => {
     const g = new RawGltf();
     const pos = g.positions([100, 200, 300, 104, 200, 300, 100, 206, 300, 100, 200, 312]);
     g.mesh([{ attributes: { POSITION: pos }, indices: g.indices([0, 1, 2, 0, 2, 3, 0, 3, 1]) }]);
-    const asset = await loadModel([g.sceneWith({ mesh: 0 }).file()]);
+    const asset = await loadAsset([g.sceneWith({ mesh: 0 }).file()]);
     expect(asset.bounds.center).toEqual([102, 203, 306]);
     const pts = triples(asset.primitives[0].positions);
     const radius = Math.max(...pts.map((p) => Math.hypot(...p)));
@@ -568,20 +569,20 @@ describe('broken containers', () => {
   const validGlb = () => triangleGltf().glb().bytes;
 
   it('loads the reference GLB', async () => {
-    expect((await loadModel([{ name: 'ok.glb', bytes: validGlb() }])).triangles).toBe(1);
+    expect((await loadAsset([{ name: 'ok.glb', bytes: validGlb() }])).triangles).toBe(1);
   });
 
   it('refuses a wrong GLB magic with BAD_GLB', async () => {
     const bytes = validGlb();
     bytes.set(enc('glTX'), 0);
-    const err = await failure(loadModel([{ name: 'bad.glb', bytes }]));
+    const err = await failure(loadAsset([{ name: 'bad.glb', bytes }]));
     expect(err.code).toBe('BAD_GLB');
     expect(err.message).toContain('"glTF"');
   });
 
   it('refuses a truncated GLB with BAD_GLB', async () => {
     const bytes = validGlb();
-    const err = await failure(loadModel([{ name: 'cut.glb', bytes: bytes.slice(0, bytes.length - 10) }]));
+    const err = await failure(loadAsset([{ name: 'cut.glb', bytes: bytes.slice(0, bytes.length - 10) }]));
     expect(err.code).toBe('BAD_GLB');
     expect(err.message).toContain('truncated');
   });
@@ -589,33 +590,33 @@ describe('broken containers', () => {
   it('refuses GLB version 1 and a BIN chunk before the JSON chunk', async () => {
     const v1 = validGlb();
     new DataView(v1.buffer).setUint32(4, 1, true);
-    expect((await failure(loadModel([{ name: 'v1.glb', bytes: v1 }]))).message).toContain('glTF 1.0');
+    expect((await failure(loadAsset([{ name: 'v1.glb', bytes: v1 }]))).message).toContain('glTF 1.0');
     const swapped = validGlb();
     new DataView(swapped.buffer).setUint32(16, 0x004e4942, true);
-    const err = await failure(loadModel([{ name: 's.glb', bytes: swapped }]));
+    const err = await failure(loadAsset([{ name: 's.glb', bytes: swapped }]));
     expect(err.code).toBe('BAD_GLB');
     expect(err.message).toContain('first chunk must be JSON');
   });
 
   it('refuses invalid JSON with BAD_JSON and the position', async () => {
-    const err = await failure(loadModel([{ name: 'x.gltf', bytes: enc('{\n  "asset": {"version": "2.0"},\n  "meshes": [,]\n}') }]));
+    const err = await failure(loadAsset([{ name: 'x.gltf', bytes: enc('{\n  "asset": {"version": "2.0"},\n  "meshes": [,]\n}') }]));
     expect(err.code).toBe('BAD_JSON');
     expect(err.message).toContain('line 3, column 14');
   });
 
   it('refuses random bytes with NOT_GLTF', async () => {
     const bytes = new Uint8Array(256).map((_, i) => (i * 97 + 13) % 251);
-    expect((await failure(loadModel([{ name: 'noise.bin', bytes }]))).code).toBe('NOT_GLTF');
-    expect((await failure(loadModel([{ name: 'noise.gltf', bytes }]))).code).toBe('NOT_GLTF');
+    expect((await failure(loadAsset([{ name: 'noise.bin', bytes }]))).code).toBe('NOT_GLTF');
+    expect((await failure(loadAsset([{ name: 'noise.gltf', bytes }]))).code).toBe('NOT_GLTF');
   });
 
   it('refuses JSON that is not glTF with NOT_GLTF', async () => {
-    const err = await failure(loadModel([{ name: 'package.gltf', bytes: enc('{"name": "patina"}') }]));
+    const err = await failure(loadAsset([{ name: 'package.gltf', bytes: enc('{"name": "patina"}') }]));
     expect(err.code).toBe('NOT_GLTF');
   });
 
   it('refuses glTF 1.0', async () => {
-    const err = await failure(loadModel([{ name: 'old.gltf', bytes: enc('{"asset":{"version":"1.0"}}') }]));
+    const err = await failure(loadAsset([{ name: 'old.gltf', bytes: enc('{"asset":{"version":"1.0"}}') }]));
     expect(err.code).toBe('INVALID');
     expect(err.message).toContain('glTF 2.0 only');
   });
@@ -625,7 +626,7 @@ describe('bounds and references', () => {
   it('refuses an accessor that reads past its bufferView with OUT_OF_BOUNDS', async () => {
     const g = triangleGltf('Box');
     g.json.accessors[0].count = 100;
-    const err = await failure(loadModel([g.file('box.gltf')]));
+    const err = await failure(loadAsset([g.file('box.gltf')]));
     expect(err.code).toBe('OUT_OF_BOUNDS');
     expect(err.message).toBe('box.gltf: accessor 0 (POSITION of mesh "Box") reads bytes 0–1200 but bufferView 0 has 36');
   });
@@ -633,7 +634,7 @@ describe('bounds and references', () => {
   it('refuses a bufferView that reaches past its buffer with OUT_OF_BOUNDS', async () => {
     const g = triangleGltf();
     g.json.bufferViews[0].byteLength = 1000;
-    const err = await failure(loadModel([g.file()]));
+    const err = await failure(loadAsset([g.file()]));
     expect(err.code).toBe('OUT_OF_BOUNDS');
     expect(err.message).toContain('bufferView 0 covers bytes 0–1000');
   });
@@ -642,7 +643,7 @@ describe('bounds and references', () => {
     const g = new RawGltf();
     const pos = g.positions([0, 0, 0, 1, 0, 0, 0, 1, 0]);
     g.mesh([{ attributes: { POSITION: pos }, indices: g.indices([0, 1, 5]) }], 'Tri');
-    const err = await failure(loadModel([g.sceneWith({ mesh: 0 }).file()]));
+    const err = await failure(loadAsset([g.sceneWith({ mesh: 0 }).file()]));
     expect(err.code).toBe('OUT_OF_BOUNDS');
     expect(err.message).toContain('indices of mesh "Tri" contain 5');
   });
@@ -650,7 +651,7 @@ describe('bounds and references', () => {
   it('refuses a dangling accessor reference with INVALID naming it', async () => {
     const g = triangleGltf();
     g.json.meshes[0].primitives[0].attributes.NORMAL = 42;
-    const err = await failure(loadModel([g.file()]));
+    const err = await failure(loadAsset([g.file()]));
     expect(err.code).toBe('INVALID');
     expect(err.message).toContain('NORMAL of mesh 0 "Tri" refers to accessor 42');
   });
@@ -658,7 +659,7 @@ describe('bounds and references', () => {
   it('wraps errors thrown inside gltf-transform as INVALID', async () => {
     const g = triangleGltf();
     g.json.cameras = [{ type: 'perspective' }]; // no "perspective" object: gltf-transform throws a TypeError
-    const err = await failure(loadModel([g.file()]));
+    const err = await failure(loadAsset([g.file()]));
     expect(err.code).toBe('INVALID');
     expect(err.message).toContain('could not be read');
   });
@@ -667,7 +668,7 @@ describe('bounds and references', () => {
     const g = triangleGltf();
     g.json.extensionsUsed = ['EXT_made_up'];
     g.json.extensionsRequired = ['EXT_made_up'];
-    const err = await failure(loadModel([g.file()]));
+    const err = await failure(loadAsset([g.file()]));
     expect(err.code).toBe('UNSUPPORTED_EXTENSION');
     expect(err.message).toContain('EXT_made_up');
   });
@@ -675,7 +676,7 @@ describe('bounds and references', () => {
   it('loads with a warning when an unknown extension is only used', async () => {
     const g = triangleGltf();
     g.json.extensionsUsed = ['EXT_made_up'];
-    const asset = await loadModel([g.file()]);
+    const asset = await loadAsset([g.file()]);
     expect(asset.warnings.join(' ')).toContain('EXT_made_up');
   });
 
@@ -683,7 +684,7 @@ describe('bounds and references', () => {
     const g = triangleGltf();
     g.json.extensionsUsed = ['KHR_texture_basisu'];
     g.json.extensionsRequired = ['KHR_texture_basisu'];
-    const err = await failure(loadModel([g.file()]));
+    const err = await failure(loadAsset([g.file()]));
     expect(err.code).toBe('UNSUPPORTED_EXTENSION');
     expect(err.message).toContain('KHR_texture_basisu');
   });
@@ -692,7 +693,7 @@ describe('bounds and references', () => {
     const file = triangleGltf().file();
     const json = JSON.parse(new TextDecoder().decode(file.bytes));
     json.buffers[0].uri = 'data:application/octet-stream;base64,#not base64#';
-    const err = await failure(loadModel([{ name: 'm.gltf', bytes: enc(JSON.stringify(json)) }]));
+    const err = await failure(loadAsset([{ name: 'm.gltf', bytes: enc(JSON.stringify(json)) }]));
     expect(err.code).toBe('INVALID');
     expect(err.message).toContain('malformed data: URI');
   });
@@ -705,7 +706,7 @@ describe('bounds and references', () => {
     // A million instances of 12 triangles; the accessor has no bufferView (all zeros, cheap).
     const t = g.accessor({ componentType: 5126, count: 1_000_000, type: 'VEC3' });
     g.sceneWith({ mesh: 0, extensions: { EXT_mesh_gpu_instancing: { attributes: { TRANSLATION: t } } } });
-    const err = await failure(loadModel([g.file('huge.gltf')]));
+    const err = await failure(loadAsset([g.file('huge.gltf')]));
     expect(err.code).toBe('TOO_LARGE');
     expect(err.message).toBe('huge.gltf: has 12,000,000 triangles; Patina draws at most 10,000,000');
   });
@@ -732,7 +733,7 @@ describe('files and resources', () => {
       { name: 'Model/data/model.bin', bytes: resources['data/model.bin'] },
       { name: 'Model/tex/base color.png', bytes: resources['tex/base%20color.png'] },
     ];
-    const asset = await loadModel(files);
+    const asset = await loadAsset(files);
     expect(asset.name).toBe('scene.gltf');
     expect(asset.images).toHaveLength(1);
     expect(asset.images[0].mimeType).toBe('image/png');
@@ -744,7 +745,7 @@ describe('files and resources', () => {
 
   it('falls back to matching file names when the folder structure was lost', async () => {
     const { json, resources } = await multiFileDocument();
-    const asset = await loadModel([
+    const asset = await loadAsset([
       { name: 'model.bin', bytes: resources['data/model.bin'] },
       { name: 'scene.gltf', bytes: enc(JSON.stringify(json)) },
       { name: 'base color.png', bytes: resources['tex/base%20color.png'] },
@@ -755,7 +756,7 @@ describe('files and resources', () => {
   it('refuses a missing external buffer with MISSING_RESOURCE naming it', async () => {
     const g = triangleGltf();
     const json = { ...g.json, buffers: [{ byteLength: g.bin().length, uri: 'missing.bin' }] };
-    const err = await failure(loadModel([{ name: 'scene.gltf', bytes: enc(JSON.stringify(json)) }]));
+    const err = await failure(loadAsset([{ name: 'scene.gltf', bytes: enc(JSON.stringify(json)) }]));
     expect(err.code).toBe('MISSING_RESOURCE');
     expect(err.message).toContain('"missing.bin"');
     expect(err.file).toBe('scene.gltf');
@@ -763,8 +764,8 @@ describe('files and resources', () => {
 
   it('reads data: URI buffers (the RawGltf default) and GLB BIN chunks alike', async () => {
     const g = triangleGltf();
-    const a = await loadModel([g.file()]);
-    const b = await loadModel([g.glb()]);
+    const a = await loadAsset([g.file()]);
+    const b = await loadAsset([g.glb()]);
     expect(Array.from(a.primitives[0].positions)).toEqual(Array.from(b.primitives[0].positions));
   });
 
@@ -773,11 +774,11 @@ describe('files and resources', () => {
     Object.defineProperty(file, 'webkitRelativePath', { value: 'Models/tri.glb' });
     const [input] = await filesFromFileList([file]);
     expect(input.name).toBe('Models/tri.glb');
-    expect((await loadModel([input])).triangles).toBe(1);
+    expect((await loadAsset([input])).triangles).toBe(1);
   });
 
   it('warns which file it shows when several models are dropped', async () => {
-    const asset = await loadModel([triangleGltf().file('a/deep.gltf'), triangleGltf().glb('top.glb')]);
+    const asset = await loadAsset([triangleGltf().file('a/deep.gltf'), triangleGltf().glb('top.glb')]);
     expect(asset.name).toBe('top.glb');
     expect(asset.warnings[0]).toContain('showing top.glb');
   });
@@ -804,7 +805,7 @@ describe('materials', () => {
     material.getEmissiveTextureInfo()!.setMagFilter(9728).setMinFilter(9728).setWrapS(33071).setWrapT(33648);
     const prim = doc.createPrimitive().setAttribute('POSITION', pos).setMaterial(material);
     doc.createScene().addChild(doc.createNode().setMesh(doc.createMesh().addPrimitive(prim)));
-    const asset = await loadModel([{ name: 'm.glb', bytes: await io().writeBinary(doc) }]);
+    const asset = await loadAsset([{ name: 'm.glb', bytes: await io().writeBinary(doc) }]);
 
     const m = asset.materials[0];
     expect(m.name).toBe('Glow');
@@ -831,7 +832,7 @@ describe('materials', () => {
     const sg = doc.createExtension(KHRMaterialsPBRSpecularGlossiness).createPBRSpecularGlossiness().setDiffuseFactor([0.2, 0.4, 0.6, 1]).setGlossinessFactor(0.25);
     const material = doc.createMaterial('Old').setExtension('KHR_materials_pbrSpecularGlossiness', sg);
     doc.getRoot().listMeshes()[0].listPrimitives()[0].setMaterial(material);
-    const asset = await loadModel([{ name: 'sg.glb', bytes: await io().writeBinary(doc) }]);
+    const asset = await loadAsset([{ name: 'sg.glb', bytes: await io().writeBinary(doc) }]);
     const m = asset.materials[0];
     expectClose([m.baseColorFactor], [[0.2, 0.4, 0.6, 1]]);
     expect(m.metallicFactor).toBe(0);
@@ -840,7 +841,7 @@ describe('materials', () => {
   });
 
   it('uses -1 for primitives without a material', async () => {
-    const asset = await loadModel([triangleGltf().file()]);
+    const asset = await loadAsset([triangleGltf().file()]);
     expect(asset.primitives[0].material).toBe(-1);
     expect(asset.materials).toEqual([]);
   });
@@ -853,7 +854,7 @@ describe('compressed meshes', () => {
     const writer = io().registerDependencies({ 'draco3d.encoder': await draco3d.createEncoderModule() });
     const glb = await writer.writeBinary(doc);
     expect(new TextDecoder().decode(glb)).toContain('KHR_draco_mesh_compression');
-    const asset = await loadModel([{ name: 'draco.glb', bytes: glb }]);
+    const asset = await loadAsset([{ name: 'draco.glb', bytes: glb }]);
     expect(asset.triangles).toBe(12);
     expect(asset.vertices).toBe(8);
     const pos = worldPositions(asset, asset.primitives[0]).map((p) => p.map((v) => Math.round(v * 1000) / 1000).join(','));
@@ -866,7 +867,7 @@ describe('compressed meshes', () => {
     doc.createExtension(EXTMeshoptCompression).setRequired(true);
     const glb = await io().registerDependencies({ 'meshopt.encoder': MeshoptEncoder }).writeBinary(doc);
     expect(new TextDecoder().decode(glb)).toContain('EXT_meshopt_compression');
-    const asset = await loadModel([{ name: 'meshopt.glb', bytes: glb }]);
+    const asset = await loadAsset([{ name: 'meshopt.glb', bytes: glb }]);
     expect(asset.triangles).toBe(12);
     expect(triples(asset.primitives[0].indices).map((t) => t.sort().join())).toEqual(
       triples(CUBE_INDICES).map((t) => t.sort().join()),
@@ -917,7 +918,7 @@ describe('URL sources', () => {
       { chunk: 16 },
     );
     const steps: [number, string][] = [];
-    const asset = await loadModel('https://example.test/models/box/scene.gltf', { fetch, onProgress: (f, l) => steps.push([f, l]) });
+    const asset = await loadAsset('https://example.test/models/box/scene.gltf', { fetch, onProgress: (f, l) => steps.push([f, l]) });
     expect(asset.name).toBe('scene.gltf');
     expect(asset.images).toHaveLength(1);
     expect(requested.sort()).toEqual([
@@ -933,14 +934,14 @@ describe('URL sources', () => {
 
   it('resolves a relative URL against baseUrl', async () => {
     const { fetch, requested } = site({ 'https://host.test/app/models/tri.glb': triangleGltf().glb().bytes });
-    const asset = await loadModel('models/tri.glb', { fetch, baseUrl: 'https://host.test/app/index.html' });
+    const asset = await loadAsset('models/tri.glb', { fetch, baseUrl: 'https://host.test/app/index.html' });
     expect(asset.name).toBe('tri.glb');
     expect(requested).toEqual(['https://host.test/app/models/tri.glb']);
   });
 
   it('reports HTTP errors with FETCH', async () => {
     const { fetch } = site({});
-    const err = await failure(loadModel('https://example.test/nope.glb', { fetch }));
+    const err = await failure(loadAsset('https://example.test/nope.glb', { fetch }));
     expect(err.code).toBe('FETCH');
     expect(err.message).toContain('HTTP 404 Not Found');
   });
@@ -948,7 +949,7 @@ describe('URL sources', () => {
   it('reports a missing resource of a URL model with MISSING_RESOURCE', async () => {
     const { json } = await sceneFiles();
     const { fetch } = site({ 'https://example.test/m/scene.gltf': JSON.stringify(json) });
-    const err = await failure(loadModel('https://example.test/m/scene.gltf', { fetch }));
+    const err = await failure(loadAsset('https://example.test/m/scene.gltf', { fetch }));
     expect(err.code).toBe('MISSING_RESOURCE');
     expect(err.message).toMatch(/scene\.bin|tex\.png/);
     expect(err.message).toContain('HTTP 404');
@@ -958,7 +959,7 @@ describe('URL sources', () => {
     const fetch = (async () => {
       throw new TypeError('Failed to fetch');
     }) as unknown as typeof globalThis.fetch;
-    const err = await failure(loadModel('https://example.test/a.glb', { fetch }));
+    const err = await failure(loadAsset('https://example.test/a.glb', { fetch }));
     expect(err.code).toBe('FETCH');
     expect(err.message).toContain('Failed to fetch');
   });
@@ -966,7 +967,7 @@ describe('URL sources', () => {
   it('refuses non-http(s) URLs without fetching', async () => {
     const { fetch, requested } = site({});
     for (const url of ['javascript:alert(1)', 'data:model/gltf+json,{}', 'file:///etc/passwd', 'blob:https://x/y']) {
-      const err = await failure(loadModel(url, { fetch }));
+      const err = await failure(loadAsset(url, { fetch }));
       expect(err.code).toBe('FETCH');
       expect(err.message).toContain('only http(s) and relative URLs');
     }
@@ -975,14 +976,14 @@ describe('URL sources', () => {
 
   it('refuses a download over LIMITS.maxFileBytes from its Content-Length', async () => {
     const fetch = (async () => new Response('x', { headers: { 'content-length': String(600 * 1024 * 1024) } })) as unknown as typeof globalThis.fetch;
-    const err = await failure(loadModel('https://example.test/big.glb', { fetch }));
+    const err = await failure(loadAsset('https://example.test/big.glb', { fetch }));
     expect(err.code).toBe('TOO_LARGE');
     expect(err.message).toContain('512.0 MB');
   });
 
   it('recognises an HTML error page served instead of a model', async () => {
     const { fetch } = site({ 'https://example.test/m.glb': '<!DOCTYPE html><html><body>Not found</body></html>' });
-    const err = await failure(loadModel('https://example.test/m.glb', { fetch }));
+    const err = await failure(loadAsset('https://example.test/m.glb', { fetch }));
     expect(err.code).toBe('BAD_GLB');
     expect(err.message).toContain('HTML page');
   });
