@@ -117,20 +117,20 @@ export function convertMaterials(doc: Document, warnings: string[]): ConvertedMa
 
   if (specGloss.length) {
     warnings.push(
-      `${list(specGloss)} ${specGloss.length === 1 ? 'uses' : 'use'} the retired specular-glossiness workflow (KHR_materials_pbrSpecularGlossiness); shown approximately as metal-roughness.`,
+      `${nameList(specGloss)} ${specGloss.length === 1 ? 'uses' : 'use'} the retired specular-glossiness workflow (KHR_materials_pbrSpecularGlossiness); shown approximately as metal-roughness.`,
     );
   }
   if (undecodable.length) {
-    warnings.push(`${list(undecodable, 'Image')} ${undecodable.length === 1 ? 'is' : 'are'} not PNG, JPEG, WebP or AVIF and ${undecodable.length === 1 ? 'was' : 'were'} not used.`);
+    warnings.push(`${nameList(undecodable, 'Image')} ${undecodable.length === 1 ? 'is' : 'are'} not PNG, JPEG, WebP or AVIF and ${undecodable.length === 1 ? 'was' : 'were'} not used.`);
   }
   if (highTexCoord.size) {
-    warnings.push(`${list([...highTexCoord])} ${highTexCoord.size === 1 ? 'uses' : 'use'} a third UV set or higher, which Patina does not support; the first UV set was used instead.`);
+    warnings.push(`${nameList([...highTexCoord])} ${highTexCoord.size === 1 ? 'uses' : 'use'} a third UV set or higher, which Patina does not support; the first UV set was used instead.`);
   }
   return { materials, images, index };
 }
 
 /** `Material "a"`, `Materials "a" and "b"`, `Materials "a", "b" and 3 more`. */
-function list(names: string[], noun = 'Material'): string {
+export function nameList(names: string[], noun = 'Material'): string {
   const q = names.map((n) => `"${n}"`);
   if (q.length === 1) return `${noun} ${q[0]}`;
   const shown = q.length > 3 ? [...q.slice(0, 2), `${q.length - 2} more`] : q;

@@ -3,8 +3,9 @@
 // (or harmlessly quirky). The original JSON object is not modified.
 
 import type { JSONDocument } from '@gltf-transform/core';
-import { declaredExtensions } from './extensions';
+import { declaredExtensions, READABLE } from './extensions';
 import type { GltfJson, MaterialJson, TextureJson } from './gltf-json';
+import { withMaterialDefaults } from './material-defaults';
 
 const COLLECTIONS = [
   'accessors',
@@ -41,7 +42,7 @@ export function prepareForReader(
   copy.extensionsUsed = [...declaredExtensions(json)];
   // gltf-transform refuses anything but "2.0"; a 2.x file is readable as 2.0 (warned earlier).
   copy.asset = { ...json.asset, version: '2.0' };
-  copy.materials = dropImagelessTextures(json, warnings);
+  copy.materials = dropImagelessTextures(json.textures ?? [], withMaterialDefaults(json.materials ?? [], warnings), warnings);
   return { json: copy as unknown as JSONDocument['json'], resources: resources as JSONDocument['resources'] };
 }
 
@@ -49,7 +50,7 @@ export function prepareForReader(
  * A texture without an image is legal JSON-wise (the validator's own samples have them) but
  * crashes gltf-transform's material reader, and has nothing to show anyway: unlink it.
  */
-function dropImagelessTextures(json: GltfJson, warnings: string[]): MaterialJson[] {
+function dropImagelessTextures(textures: TextureJson[], materials: MaterialJson[], warnings: string[]): MaterialJson[] {
   const hasImage = (t: TextureJson | undefined) =>
     !!t &&
     (t.source !== undefined ||
@@ -57,9 +58,8 @@ function dropImagelessTextures(json: GltfJson, warnings: string[]): MaterialJson
         const ext = t.extensions?.[e] as { source?: unknown } | undefined;
         return ext?.source !== undefined;
       }));
-  const textures = json.textures ?? [];
   const dropped = new Set<number>();
-  const materials = (json.materials ?? []).map((m) => {
+  const kept = materials.map((m) => {
     const strip = <T extends object>(holder: T): T => {
       const out = { ...holder } as Record<string, unknown>;
       for (const [key, value] of Object.entries(out)) {
@@ -76,7 +76,8 @@ function dropImagelessTextures(json: GltfJson, warnings: string[]): MaterialJson
     if (m.pbrMetallicRoughness) out.pbrMetallicRoughness = strip(m.pbrMetallicRoughness);
     if (m.extensions) {
       out.extensions = Object.fromEntries(
-        Object.entries(m.extensions).map(([name, ext]) => [name, typeof ext === 'object' && ext !== null ? strip(ext as object) : ext]),
+        // Extensions Patina does not read are ignored by the reader, textures and all.
+        Object.entries(m.extensions).map(([name, ext]) => [name, READABLE.has(name) && typeof ext === 'object' && ext !== null ? strip(ext as object) : ext]),
       );
     }
     return out;
@@ -88,5 +89,5 @@ function dropImagelessTextures(json: GltfJson, warnings: string[]): MaterialJson
         : `${dropped.size} textures have no image and were ignored.`,
     );
   }
-  return materials;
+  return kept;
 }

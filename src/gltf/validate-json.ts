@@ -4,6 +4,7 @@
 // hangs any traversal. Here every such problem becomes a ModelError that names the object.
 
 import { LIMITS, ModelError } from './asset';
+import { READABLE } from './extensions';
 import { COMPONENT_SIZE, TYPE_SIZE } from './gltf-json';
 import type { AccessorJson, BufferViewJson, GltfJson, MeshJson, TextureInfoJson } from './gltf-json';
 import { formatBytes } from './validate-bytes';
@@ -180,9 +181,9 @@ export function checkStructure(file: string, json: GltfJson, warnings: string[])
   (json.textures ?? []).forEach((t, i) => {
     ref(t.source, 'images', `texture ${i}`);
     ref(t.sampler, 'samplers', `texture ${i}`);
-    // EXT_texture_webp, EXT_texture_avif, KHR_texture_basisu put the image index in an extension.
+    // EXT_texture_webp and EXT_texture_avif put the image index in an extension.
     for (const [name, ext] of Object.entries(t.extensions ?? {})) {
-      if (isObj(ext)) ref(ext.source, 'images', `texture ${i} (${name})`);
+      if (isObj(ext) && READABLE.has(name)) ref(ext.source, 'images', `texture ${i} (${name})`);
     }
   });
 
@@ -194,32 +195,17 @@ export function checkStructure(file: string, json: GltfJson, warnings: string[])
       ref(ti.index, 'textures', `${what} ${slot}`, true);
       intField(ti.texCoord, `${what} ${slot} texCoord`, 0);
     };
-    if (m.pbrMetallicRoughness !== undefined && !isObj(m.pbrMetallicRoughness)) throw invalid(`${what} pbrMetallicRoughness is not an object`);
-    const pbr = (m.pbrMetallicRoughness ?? {}) as Record<string, unknown>;
-    const mat = m as Record<string, unknown>;
-    numbers(pbr.baseColorFactor, 4, `${what} baseColorFactor`);
-    numbers(mat.emissiveFactor, 3, `${what} emissiveFactor`);
-    for (const [key, value] of [
-      ['metallicFactor', pbr.metallicFactor],
-      ['roughnessFactor', pbr.roughnessFactor],
-      ['alphaCutoff', mat.alphaCutoff],
-      ['normalTexture.scale', (m.normalTexture as Record<string, unknown> | undefined)?.scale],
-      ['occlusionTexture.strength', (m.occlusionTexture as Record<string, unknown> | undefined)?.strength],
-    ] as const) {
-      if (value !== undefined && (typeof value !== 'number' || !Number.isFinite(value))) throw invalid(`${what} ${key} must be a number`);
-    }
-    if (mat.alphaMode !== undefined && !['OPAQUE', 'MASK', 'BLEND'].includes(mat.alphaMode as string)) {
-      throw invalid(`${what} has unknown alphaMode ${JSON.stringify(mat.alphaMode)}`);
-    }
-    if (mat.doubleSided !== undefined && typeof mat.doubleSided !== 'boolean') throw invalid(`${what} doubleSided must be true or false`);
-    info(m.pbrMetallicRoughness?.baseColorTexture, 'baseColorTexture');
-    info(m.pbrMetallicRoughness?.metallicRoughnessTexture, 'metallicRoughnessTexture');
+    // Factors, alphaMode and doubleSided are cosmetic: material-defaults.ts falls back and warns.
+    const pbr = isObj(m.pbrMetallicRoughness) ? m.pbrMetallicRoughness : {};
+    info(pbr.baseColorTexture, 'baseColorTexture');
+    info(pbr.metallicRoughnessTexture, 'metallicRoughnessTexture');
     info(m.normalTexture, 'normalTexture');
     info(m.occlusionTexture, 'occlusionTexture');
     info(m.emissiveTexture, 'emissiveTexture');
-    // Material extensions (clearcoat, sheen, spec-gloss, …) name their textures "*Texture".
+    // Material extensions name their textures "*Texture"; the ones Patina does not read are
+    // never looked at by the reader, so a bad index there cannot hurt.
     for (const [name, ext] of Object.entries(m.extensions ?? {})) {
-      if (!isObj(ext)) continue;
+      if (!isObj(ext) || !READABLE.has(name)) continue;
       for (const [key, value] of Object.entries(ext)) {
         if (/Texture$/.test(key)) info(value as TextureInfoJson, `${name}.${key}`);
       }

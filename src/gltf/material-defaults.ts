@@ -1,0 +1,74 @@
+// Cosmetic faults in a material's JSON (an unknown alphaMode, a doubleSided that is not a
+// boolean, a factor that is not a finite number or has the wrong length) never refuse a file
+// that can be drawn: the field falls back to the glTF 2.0 default (§5.19) and the page says so,
+// as materials.ts already does for extension values. Runs on copies, before gltf-transform reads them.
+
+import type { MaterialJson } from './gltf-json';
+import { nameList } from './materials';
+
+type Valid = (v: unknown) => boolean;
+const finite: Valid = (v) => typeof v === 'number' && Number.isFinite(v);
+const finiteList =
+  (n: number): Valid =>
+  (v) =>
+    Array.isArray(v) && v.length === n && v.every(finite);
+
+/** Where a field lives in a material, the test it must pass, and its default as the warning shows it. */
+type Holder = 'material' | 'pbrMetallicRoughness' | 'normalTexture' | 'occlusionTexture';
+const FIELDS: readonly { holder: Holder; field: string; valid: Valid; fallback: string }[] = [
+  { holder: 'pbrMetallicRoughness', field: 'baseColorFactor', valid: finiteList(4), fallback: '[1, 1, 1, 1]' },
+  { holder: 'pbrMetallicRoughness', field: 'metallicFactor', valid: finite, fallback: '1' },
+  { holder: 'pbrMetallicRoughness', field: 'roughnessFactor', valid: finite, fallback: '1' },
+  { holder: 'material', field: 'emissiveFactor', valid: finiteList(3), fallback: '[0, 0, 0]' },
+  { holder: 'material', field: 'alphaMode', valid: (v) => v === 'OPAQUE' || v === 'MASK' || v === 'BLEND', fallback: 'OPAQUE' },
+  { holder: 'material', field: 'alphaCutoff', valid: finite, fallback: '0.5' },
+  { holder: 'material', field: 'doubleSided', valid: (v) => typeof v === 'boolean', fallback: 'false' },
+  { holder: 'normalTexture', field: 'scale', valid: finite, fallback: '1' },
+  { holder: 'occlusionTexture', field: 'strength', valid: finite, fallback: '1' },
+];
+
+const isObj = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null && !Array.isArray(v);
+
+/** Infinity and NaN by name (JSON.stringify would print null); long values cut short. */
+function show(v: unknown): string {
+  const text = JSON.stringify(v, (_, x: unknown) => (typeof x === 'number' && !Number.isFinite(x) ? String(x) : x)) ?? String(v);
+  return text.length > 40 ? `${text.slice(0, 37)}…` : text;
+}
+
+/**
+ * Copies of `materials` with every invalid cosmetic field removed (so the reader applies the
+ * default), and one warning per kind of fault naming the materials that have it.
+ */
+export function withMaterialDefaults(materials: MaterialJson[], warnings: string[]): MaterialJson[] {
+  const faults = new Map<string, { names: string[]; value: unknown; fallback: string }>();
+  const note = (key: string, name: string, value: unknown, fallback: string) => {
+    const entry = faults.get(key) ?? { names: [], value, fallback };
+    entry.names.push(name);
+    faults.set(key, entry);
+  };
+  const out = materials.map((m, i) => {
+    const name = typeof m.name === 'string' && m.name ? m.name : `material ${i}`;
+    const copy = { ...m } as Record<string, unknown>;
+    if (copy.pbrMetallicRoughness !== undefined && !isObj(copy.pbrMetallicRoughness)) {
+      note('pbrMetallicRoughness', name, copy.pbrMetallicRoughness, 'the glTF defaults');
+      delete copy.pbrMetallicRoughness;
+    }
+    for (const holder of ['pbrMetallicRoughness', 'normalTexture', 'occlusionTexture'] as const) {
+      if (isObj(copy[holder])) copy[holder] = { ...copy[holder] };
+    }
+    for (const { holder, field, valid, fallback } of FIELDS) {
+      const target = holder === 'material' ? copy : copy[holder];
+      if (!isObj(target) || target[field] === undefined || valid(target[field])) continue;
+      note(holder === 'material' ? field : `${holder}.${field}`, name, target[field], `the default ${fallback}`);
+      delete target[field];
+    }
+    return copy as MaterialJson;
+  });
+  for (const [field, { names, value, fallback }] of faults) {
+    const one = names.length === 1;
+    warnings.push(
+      `${nameList(names)} ${one ? 'has' : 'have'} an invalid ${field} (${one ? '' : 'e.g. '}${show(value)}); Patina used ${fallback} instead.`,
+    );
+  }
+  return out;
+}
