@@ -1,10 +1,10 @@
 // gltf-transform Materials → MaterialDesc, with texture references resolved to entries of
 // Asset.images (one per Texture, however many materials share it) and glTF defaults filled in.
 
+import { ImageUtils } from '@gltf-transform/core';
 import type { Document, Material, Texture, TextureInfo } from '@gltf-transform/core';
 import type { EmissiveStrength, PBRSpecularGlossiness, Transform } from '@gltf-transform/extensions';
 import type { AlphaMode, ImageDesc, MaterialDesc, SamplerDesc, TextureRef, Vec2, Vec3, Vec4 } from './asset';
-import { DECODABLE, sniffImageType } from './image-type';
 
 // Extension values are not schema-checked before reading; fall back to defaults when odd.
 const num = (v: unknown, fallback: number): number => (typeof v === 'number' && Number.isFinite(v) ? v : fallback);
@@ -12,6 +12,9 @@ function vec<T extends number[]>(v: unknown, fallback: T): T {
   const ok = Array.isArray(v) && v.length === fallback.length && v.every((x) => typeof x === 'number' && Number.isFinite(x));
   return (ok ? [...(v as number[])] : [...fallback]) as T;
 }
+
+/** What the browser decodes for Patina (KTX2 and the rest are left out, with a warning). */
+const DECODABLE = new Set(['image/png', 'image/jpeg', 'image/webp', 'image/avif']);
 
 const LINEAR = 9729;
 const LINEAR_MIPMAP_LINEAR = 9987;
@@ -38,8 +41,10 @@ export function convertMaterials(doc: Document, warnings: string[]): ConvertedMa
     const i = textures.indexOf(texture);
     const name = texture.getURI() || texture.getName() || `image ${i}`;
     const bytes = texture.getImage();
-    // Sniffed type wins: declared mimeTypes are often wrong, the bytes never are.
-    const mimeType = (bytes && sniffImageType(bytes)) || texture.getMimeType() || '';
+    // Sniffed type wins: declared mimeTypes are often wrong ("texture.png" holding a JPEG), the
+    // bytes never are. ImageUtils knows PNG and JPEG, and WebP and AVIF once their extensions
+    // are registered (read.ts does that before this runs).
+    const mimeType = (bytes && ImageUtils.getMimeType(bytes)) || texture.getMimeType() || '';
     let result: number | null = null;
     if (bytes && bytes.length && DECODABLE.has(mimeType)) {
       result = images.length;

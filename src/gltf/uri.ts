@@ -94,9 +94,26 @@ const B64 = new Int16Array(128).fill(-1);
 B64['-'.charCodeAt(0)] = 62; // base64url alphabet, seen in the wild
 B64['_'.charCodeAt(0)] = 63;
 
+type FromBase64 = (s: string, options: { alphabet: 'base64' | 'base64url' }) => Uint8Array;
+const fromBase64 = (Uint8Array as unknown as { fromBase64?: FromBase64 }).fromBase64;
+
+/** The engine's own decoder where it has one (Chromium 140+, Firefox 133+, Safari 18.2+); else ours. */
+function base64ToBytes(s: string): Uint8Array {
+  // It takes one alphabet at a time; a string mixing both (seen in the wild) takes the slow path.
+  const url = /[-_]/.test(s);
+  if (fromBase64 && !(url && /[+/]/.test(s))) {
+    try {
+      return fromBase64(s, { alphabet: url ? 'base64url' : 'base64' });
+    } catch {
+      // Non-zero padding bits and the like: the lenient decoder below accepts them.
+    }
+  }
+  return decodeBase64(s);
+}
+
 // Hand-rolled so it works the same in browsers and Node without atob's Latin-1 string detour
 // (embedded buffers can be hundreds of MB).
-function base64ToBytes(s: string): Uint8Array {
+function decodeBase64(s: string): Uint8Array {
   const end = s.replace(/=+$/, '').length;
   const out = new Uint8Array(Math.floor((end * 3) / 4));
   let o = 0;
