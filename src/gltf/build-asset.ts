@@ -82,7 +82,7 @@ function warnMissingUvSets(primitives: Asset['primitives'], materials: Asset['ma
   if (affected.size) {
     const names = [...affected].slice(0, 3).map((n) => `"${n}"`).join(', ');
     warnings.push(
-      `${affected.size === 1 ? 'Mesh' : 'Meshes'} ${names}${affected.size > 3 ? ` and ${affected.size - 3} more` : ''} ${affected.size === 1 ? 'has' : 'have'} textures but lack the UV set they need; those textures may look wrong.`,
+      `${affected.size === 1 ? 'Mesh' : 'Meshes'} ${names}${affected.size > 3 ? ` and ${affected.size - 3} more` : ''} ${affected.size === 1 ? 'has textures but lacks' : 'have textures but lack'} the UV set they need; those textures may look wrong.`,
     );
   }
 }

@@ -31,7 +31,8 @@ const isObj = (v: unknown): v is Record<string, unknown> => typeof v === 'object
 
 /** Infinity and NaN by name (JSON.stringify would print null); long values cut short. */
 function show(v: unknown): string {
-  const text = JSON.stringify(v, (_, x: unknown) => (typeof x === 'number' && !Number.isFinite(x) ? String(x) : x)) ?? String(v);
+  const one = (x: unknown) => (typeof x === 'number' ? String(x) : (JSON.stringify(x) ?? String(x)));
+  const text = Array.isArray(v) ? `[${v.map(one).join(',')}]` : one(v);
   return text.length > 40 ? `${text.slice(0, 37)}…` : text;
 }
 

@@ -9,7 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { NodeIO, type Document } from '@gltf-transform/core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
-const root = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
+const root = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..', '..');
 const script = join(root, 'scripts', 'make-models.mjs');
 const publicDir = join(root, 'public', 'models');
 
