@@ -3,7 +3,7 @@
 
 import { LIMITS, ModelError } from './asset';
 import type { ModelErrorCode } from './asset';
-import { checkFileSize, formatBytes } from './validate-bytes';
+import { checkFileSize, formatBytes } from './file-size';
 import { uriScheme } from './uri';
 
 /**

@@ -10,7 +10,8 @@ import type { GltfJson } from './gltf-json';
 import { prepareForReader } from './prepare';
 import type { OpenedSource } from './sources';
 import type { Progress } from './types';
-import { checkFileSize, parseContainer } from './validate-bytes';
+import { checkFileSize } from './file-size';
+import { parseContainer } from './validate-bytes';
 import { checkBounds, checkStructure } from './validate-json';
 import { decodeDataUri, isDataUri, malformedUri } from './uri';
 

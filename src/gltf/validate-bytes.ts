@@ -2,7 +2,8 @@
 // is it GLB or JSON at all, is the GLB container intact, does the JSON parse. Each failure
 // gets its own error code so the page can say exactly what is wrong with the file.
 
-import { LIMITS, ModelError } from './asset';
+import { ModelError } from './asset';
+import { checkFileSize } from './file-size';
 import { findJsonSyntaxError } from './json-error';
 import { extension } from './uri';
 
@@ -16,23 +17,6 @@ export interface Container {
   /** The GLB BIN chunk, if any. */
   bin: Uint8Array | null;
   isGlb: boolean;
-}
-
-export function formatBytes(n: number): string {
-  if (n < 1024) return `${n} bytes`;
-  if (n < 1024 * 1024) return `${(n / 1024).toFixed(1)} KB`;
-  return `${(n / (1024 * 1024)).toFixed(1)} MB`;
-}
-
-/** Refuses files over LIMITS.maxFileBytes before they are read any further. */
-export function checkFileSize(file: string, byteLength: number, what = 'is'): void {
-  if (byteLength > LIMITS.maxFileBytes) {
-    throw new ModelError(
-      file,
-      `${what} ${formatBytes(byteLength)}; Patina loads files up to ${formatBytes(LIMITS.maxFileBytes)}`,
-      'TOO_LARGE',
-    );
-  }
 }
 
 export function isGlb(bytes: Uint8Array): boolean {

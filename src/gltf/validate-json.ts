@@ -7,7 +7,7 @@ import { LIMITS, ModelError } from './asset';
 import { READABLE } from './extensions';
 import { COMPONENT_SIZE, TYPE_SIZE } from './gltf-json';
 import type { AccessorJson, BufferViewJson, GltfJson, MeshJson, TextureInfoJson } from './gltf-json';
-import { formatBytes } from './validate-bytes';
+import { formatBytes } from './file-size';
 
 const SINGULAR: Record<string, string> = {
   buffers: 'buffer',
