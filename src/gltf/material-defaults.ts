@@ -1,7 +1,8 @@
 // Cosmetic faults in a material's JSON (an unknown alphaMode, a doubleSided that is not a
-// boolean, a factor that is not a finite number or has the wrong length) never refuse a file
-// that can be drawn: the field falls back to the glTF 2.0 default (§5.19) and the page says so,
-// as materials.ts already does for extension values. Runs on copies, before gltf-transform reads them.
+// boolean, a factor that is not a finite number or has the wrong length, a texCoord that names
+// no UV set) never refuse a file that can be drawn: the field falls back to the glTF 2.0 default
+// (§5.19) and the page says so, as materials.ts already does for extension values. Runs on
+// copies, before gltf-transform reads them.
 
 import type { MaterialJson } from './gltf-json';
 import { nameList } from './materials';
@@ -36,6 +37,30 @@ function show(v: unknown): string {
   return text.length > 40 ? `${text.slice(0, 37)}…` : text;
 }
 
+/** Replaces holder[key] by a shallow copy (when it is an object) and returns it. */
+function own(holder: Record<string, unknown>, key: string): Record<string, unknown> | null {
+  const value = holder[key];
+  if (!isObj(value)) return null;
+  holder[key] = { ...value };
+  return holder[key] as Record<string, unknown>;
+}
+
+/** Every texture slot of a material copy, itself copied: the core five and extensions' "*Texture". */
+function textureInfos(material: Record<string, unknown>): [string, Record<string, unknown>][] {
+  const out: [string, Record<string, unknown>][] = [];
+  const collect = (holder: Record<string, unknown> | null, prefix: string) => {
+    for (const key of Object.keys(holder ?? {})) {
+      const info = /Texture$/.test(key) ? own(holder!, key) : null;
+      if (info) out.push([`${prefix}${key}`, info]);
+    }
+  };
+  collect(material, '');
+  collect(isObj(material.pbrMetallicRoughness) ? (material.pbrMetallicRoughness as Record<string, unknown>) : null, 'pbrMetallicRoughness.');
+  const extensions = own(material, 'extensions');
+  for (const name of Object.keys(extensions ?? {})) collect(own(extensions!, name), `${name}.`);
+  return out;
+}
+
 /**
  * Copies of `materials` with every invalid cosmetic field removed (so the reader applies the
  * default), and one warning per kind of fault naming the materials that have it.
@@ -54,14 +79,18 @@ export function withMaterialDefaults(materials: MaterialJson[], warnings: string
       note('pbrMetallicRoughness', name, copy.pbrMetallicRoughness, 'the glTF defaults');
       delete copy.pbrMetallicRoughness;
     }
-    for (const holder of ['pbrMetallicRoughness', 'normalTexture', 'occlusionTexture'] as const) {
-      if (isObj(copy[holder])) copy[holder] = { ...copy[holder] };
-    }
+    for (const holder of ['pbrMetallicRoughness', 'normalTexture', 'occlusionTexture'] as const) own(copy, holder);
     for (const { holder, field, valid, fallback } of FIELDS) {
       const target = holder === 'material' ? copy : copy[holder];
       if (!isObj(target) || target[field] === undefined || valid(target[field])) continue;
       note(holder === 'material' ? field : `${holder}.${field}`, name, target[field], `the default ${fallback}`);
       delete target[field];
+    }
+    // A texCoord that is no set number reads the first UV set (as one above 1 does in materials.ts).
+    for (const [slot, info] of textureInfos(copy)) {
+      if (info.texCoord === undefined || (Number.isInteger(info.texCoord) && (info.texCoord as number) >= 0)) continue;
+      note(`${slot}.texCoord`, name, info.texCoord, 'the default 0');
+      delete info.texCoord;
     }
     return copy as MaterialJson;
   });

@@ -192,10 +192,9 @@ export function checkStructure(file: string, json: GltfJson, warnings: string[])
     const info = (ti: TextureInfoJson | undefined, slot: string) => {
       if (ti === undefined) return;
       if (!isObj(ti)) throw invalid(`${what} ${slot} is not an object`);
-      ref(ti.index, 'textures', `${what} ${slot}`, true);
-      intField(ti.texCoord, `${what} ${slot} texCoord`, 0);
+      ref(ti.index, 'textures', `${what} ${slot}`, true); // texCoord: material-defaults.ts
     };
-    // Factors, alphaMode and doubleSided are cosmetic: material-defaults.ts falls back and warns.
+    // Factors, alphaMode, doubleSided, texCoord are cosmetic: material-defaults.ts falls back and warns.
     const pbr = isObj(m.pbrMetallicRoughness) ? m.pbrMetallicRoughness : {};
     info(pbr.baseColorTexture, 'baseColorTexture');
     info(pbr.metallicRoughnessTexture, 'metallicRoughnessTexture');

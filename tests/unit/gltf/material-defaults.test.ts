@@ -44,6 +44,20 @@ describe('withMaterialDefaults', () => {
     expect(asset.warnings.join(' ')).toContain('invalid pbrMetallicRoughness (7); Patina used the glTF defaults instead.');
   });
 
+  it('reads a texCoord that names no UV set as 0, in core slots and extension slots alike', () => {
+    const warnings: string[] = [];
+    const [m] = withMaterialDefaults(
+      [{ name: 'T', normalTexture: { index: 0, texCoord: -1 }, extensions: { KHR_materials_pbrSpecularGlossiness: { diffuseTexture: { index: 0, texCoord: 0.5 } } } } as never],
+      warnings,
+    );
+    expect(m.normalTexture).toEqual({ index: 0 });
+    expect(m.extensions).toEqual({ KHR_materials_pbrSpecularGlossiness: { diffuseTexture: { index: 0 } } });
+    expect(warnings).toEqual([
+      'Material "T" has an invalid normalTexture.texCoord (-1); Patina used the default 0 instead.',
+      'Material "T" has an invalid KHR_materials_pbrSpecularGlossiness.diffuseTexture.texCoord (0.5); Patina used the default 0 instead.',
+    ]);
+  });
+
   it('gives one warning per kind of fault, naming the materials that have it', () => {
     const warnings: string[] = [];
     withMaterialDefaults([{ name: 'a', alphaMode: 'X' } as never, { alphaMode: 'Y' } as never, { name: 'c' }], warnings);
@@ -52,11 +66,14 @@ describe('withMaterialDefaults', () => {
 
   it('leaves valid materials and the original JSON untouched', () => {
     const warnings: string[] = [];
-    const input = [{ name: 'ok', alphaMode: 'MASK', alphaCutoff: 0.2, doubleSided: true, normalTexture: { index: 0, scale: 2 } }, { alphaMode: 'BAD' }];
+    const input = [
+      { name: 'ok', alphaMode: 'MASK', alphaCutoff: 0.2, doubleSided: true, normalTexture: { index: 0, scale: 2, texCoord: 1 } },
+      { alphaMode: 'BAD', emissiveTexture: { index: 0, texCoord: 'one' } },
+    ];
     const out = withMaterialDefaults(input as never, warnings);
     expect(out[0]).toEqual(input[0]);
-    expect(out[1]).toEqual({});
-    expect(input[1]).toEqual({ alphaMode: 'BAD' });
-    expect(warnings).toHaveLength(1);
+    expect(out[1]).toEqual({ emissiveTexture: { index: 0 } });
+    expect(input[1]).toEqual({ alphaMode: 'BAD', emissiveTexture: { index: 0, texCoord: 'one' } });
+    expect(warnings).toHaveLength(2);
   });
 });
