@@ -4,7 +4,7 @@
 // hangs any traversal. Here every such problem becomes a ModelError that names the object.
 
 import { LIMITS, ModelError } from './asset';
-import { READABLE } from './extensions';
+import { declaredExtensions, READABLE } from './extensions';
 import { COMPONENT_SIZE, TYPE_SIZE } from './gltf-json';
 import type { AccessorJson, BufferViewJson, GltfJson, MeshJson, TextureInfoJson } from './gltf-json';
 import { formatBytes } from './file-size';
@@ -91,34 +91,30 @@ export function checkStructure(file: string, json: GltfJson, warnings: string[])
       throw invalid(`${what} is ${JSON.stringify(value)}; it must be a whole number${max === Infinity ? ` ≥ ${min}` : ` from ${min} to ${max}`}`);
     }
   };
+  function byteLength(value: unknown, what: string): asserts value is number {
+    if (!isInt(value) || value < 1) throw invalid(`${what} has byteLength ${JSON.stringify(value ?? null)}; it must be a whole number ≥ 1`);
+  }
   const numbers = (value: unknown, n: number, what: string): void => {
     if (value === undefined) return;
     if (!Array.isArray(value) || value.length !== n || value.some((x) => typeof x !== 'number' || !Number.isFinite(x))) {
       throw invalid(`${what} must be ${n} finite numbers`);
     }
   };
-  const used = new Set<string>([
-    ...((json.extensionsUsed as string[] | undefined) ?? []),
-    ...((json.extensionsRequired as string[] | undefined) ?? []),
-  ]);
+  const used = declaredExtensions(json);
   const componentTypes = new Set([5120, 5121, 5122, 5123, 5125, 5126]);
   if (used.has('KHR_accessor_float64')) componentTypes.add(5130);
   if (used.has('KHR_accessor_float16')) componentTypes.add(5131);
 
   (json.buffers ?? []).forEach((b, i) => {
     if (b.uri !== undefined && typeof b.uri !== 'string') throw invalid(`buffer ${i} has a uri that is not a string`);
-    if (!isInt(b.byteLength) || b.byteLength < 1) {
-      throw invalid(`buffer ${i} has byteLength ${JSON.stringify(b.byteLength ?? null)}; it must be a whole number ≥ 1`);
-    }
+    byteLength(b.byteLength, `buffer ${i}`);
   });
 
   (json.bufferViews ?? []).forEach((v, i) => {
     const what = `bufferView ${i}`;
     ref(v.buffer, 'buffers', what, true);
     intField(v.byteOffset, `${what} byteOffset`, 0);
-    if (!isInt(v.byteLength) || v.byteLength < 1) {
-      throw invalid(`${what} has byteLength ${JSON.stringify(v.byteLength ?? null)}; it must be a whole number ≥ 1`);
-    }
+    byteLength(v.byteLength, what);
     if (v.byteStride !== undefined && (!isInt(v.byteStride) || v.byteStride < 4 || v.byteStride > 252 || v.byteStride % 4)) {
       throw invalid(`${what} has byteStride ${JSON.stringify(v.byteStride)}; it must be a multiple of 4 from 4 to 252`);
     }

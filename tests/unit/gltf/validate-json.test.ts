@@ -53,3 +53,15 @@ describe('texture references inside extensions', () => {
     expect(err.message).toContain('material 0 "Old" KHR_materials_pbrSpecularGlossiness.diffuseTexture refers to texture 9, which does not exist');
   });
 });
+
+describe('byte lengths', () => {
+  it('refuses a buffer or bufferView without a whole, positive byteLength, naming it', async () => {
+    const g = triangleGltf();
+    g.json.bufferViews[0].byteLength = 0;
+    expect((await failure(loadAsset([g.file('z.gltf')]))).message).toBe('z.gltf: bufferView 0 has byteLength 0; it must be a whole number ≥ 1');
+    const file = triangleGltf().file('b.gltf');
+    const json = JSON.parse(new TextDecoder().decode(file.bytes));
+    json.buffers[0].byteLength = 2.5;
+    expect((await failure(loadAsset([{ name: 'b.gltf', bytes: enc(JSON.stringify(json)) }]))).message).toBe('b.gltf: buffer 0 has byteLength 2.5; it must be a whole number ≥ 1');
+  });
+});
