@@ -4,9 +4,10 @@
 // hangs any traversal. Here every such problem becomes a ModelError that names the object.
 
 import { LIMITS, ModelError } from './asset';
+import { declaredExtensions, READABLE } from './extensions';
 import { COMPONENT_SIZE, TYPE_SIZE } from './gltf-json';
 import type { AccessorJson, BufferViewJson, GltfJson, MeshJson, TextureInfoJson } from './gltf-json';
-import { formatBytes } from './validate-bytes';
+import { formatBytes } from './file-size';
 
 const SINGULAR: Record<string, string> = {
   buffers: 'buffer',
@@ -90,34 +91,30 @@ export function checkStructure(file: string, json: GltfJson, warnings: string[])
       throw invalid(`${what} is ${JSON.stringify(value)}; it must be a whole number${max === Infinity ? ` ≥ ${min}` : ` from ${min} to ${max}`}`);
     }
   };
+  function byteLength(value: unknown, what: string): asserts value is number {
+    if (!isInt(value) || value < 1) throw invalid(`${what} has byteLength ${JSON.stringify(value ?? null)}; it must be a whole number ≥ 1`);
+  }
   const numbers = (value: unknown, n: number, what: string): void => {
     if (value === undefined) return;
     if (!Array.isArray(value) || value.length !== n || value.some((x) => typeof x !== 'number' || !Number.isFinite(x))) {
       throw invalid(`${what} must be ${n} finite numbers`);
     }
   };
-  const used = new Set<string>([
-    ...((json.extensionsUsed as string[] | undefined) ?? []),
-    ...((json.extensionsRequired as string[] | undefined) ?? []),
-  ]);
+  const used = declaredExtensions(json);
   const componentTypes = new Set([5120, 5121, 5122, 5123, 5125, 5126]);
   if (used.has('KHR_accessor_float64')) componentTypes.add(5130);
   if (used.has('KHR_accessor_float16')) componentTypes.add(5131);
 
   (json.buffers ?? []).forEach((b, i) => {
     if (b.uri !== undefined && typeof b.uri !== 'string') throw invalid(`buffer ${i} has a uri that is not a string`);
-    if (!isInt(b.byteLength) || b.byteLength < 1) {
-      throw invalid(`buffer ${i} has byteLength ${JSON.stringify(b.byteLength ?? null)}; it must be a whole number ≥ 1`);
-    }
+    byteLength(b.byteLength, `buffer ${i}`);
   });
 
   (json.bufferViews ?? []).forEach((v, i) => {
     const what = `bufferView ${i}`;
     ref(v.buffer, 'buffers', what, true);
     intField(v.byteOffset, `${what} byteOffset`, 0);
-    if (!isInt(v.byteLength) || v.byteLength < 1) {
-      throw invalid(`${what} has byteLength ${JSON.stringify(v.byteLength ?? null)}; it must be a whole number ≥ 1`);
-    }
+    byteLength(v.byteLength, what);
     if (v.byteStride !== undefined && (!isInt(v.byteStride) || v.byteStride < 4 || v.byteStride > 252 || v.byteStride % 4)) {
       throw invalid(`${what} has byteStride ${JSON.stringify(v.byteStride)}; it must be a multiple of 4 from 4 to 252`);
     }
@@ -180,9 +177,9 @@ export function checkStructure(file: string, json: GltfJson, warnings: string[])
   (json.textures ?? []).forEach((t, i) => {
     ref(t.source, 'images', `texture ${i}`);
     ref(t.sampler, 'samplers', `texture ${i}`);
-    // EXT_texture_webp, EXT_texture_avif, KHR_texture_basisu put the image index in an extension.
+    // EXT_texture_webp and EXT_texture_avif put the image index in an extension.
     for (const [name, ext] of Object.entries(t.extensions ?? {})) {
-      if (isObj(ext)) ref(ext.source, 'images', `texture ${i} (${name})`);
+      if (isObj(ext) && READABLE.has(name)) ref(ext.source, 'images', `texture ${i} (${name})`);
     }
   });
 
@@ -191,35 +188,19 @@ export function checkStructure(file: string, json: GltfJson, warnings: string[])
     const info = (ti: TextureInfoJson | undefined, slot: string) => {
       if (ti === undefined) return;
       if (!isObj(ti)) throw invalid(`${what} ${slot} is not an object`);
-      ref(ti.index, 'textures', `${what} ${slot}`, true);
-      intField(ti.texCoord, `${what} ${slot} texCoord`, 0);
+      ref(ti.index, 'textures', `${what} ${slot}`, true); // texCoord: material-defaults.ts
     };
-    if (m.pbrMetallicRoughness !== undefined && !isObj(m.pbrMetallicRoughness)) throw invalid(`${what} pbrMetallicRoughness is not an object`);
-    const pbr = (m.pbrMetallicRoughness ?? {}) as Record<string, unknown>;
-    const mat = m as Record<string, unknown>;
-    numbers(pbr.baseColorFactor, 4, `${what} baseColorFactor`);
-    numbers(mat.emissiveFactor, 3, `${what} emissiveFactor`);
-    for (const [key, value] of [
-      ['metallicFactor', pbr.metallicFactor],
-      ['roughnessFactor', pbr.roughnessFactor],
-      ['alphaCutoff', mat.alphaCutoff],
-      ['normalTexture.scale', (m.normalTexture as Record<string, unknown> | undefined)?.scale],
-      ['occlusionTexture.strength', (m.occlusionTexture as Record<string, unknown> | undefined)?.strength],
-    ] as const) {
-      if (value !== undefined && (typeof value !== 'number' || !Number.isFinite(value))) throw invalid(`${what} ${key} must be a number`);
-    }
-    if (mat.alphaMode !== undefined && !['OPAQUE', 'MASK', 'BLEND'].includes(mat.alphaMode as string)) {
-      throw invalid(`${what} has unknown alphaMode ${JSON.stringify(mat.alphaMode)}`);
-    }
-    if (mat.doubleSided !== undefined && typeof mat.doubleSided !== 'boolean') throw invalid(`${what} doubleSided must be true or false`);
-    info(m.pbrMetallicRoughness?.baseColorTexture, 'baseColorTexture');
-    info(m.pbrMetallicRoughness?.metallicRoughnessTexture, 'metallicRoughnessTexture');
+    // Factors, alphaMode, doubleSided, texCoord are cosmetic: material-defaults.ts falls back and warns.
+    const pbr = isObj(m.pbrMetallicRoughness) ? m.pbrMetallicRoughness : {};
+    info(pbr.baseColorTexture, 'baseColorTexture');
+    info(pbr.metallicRoughnessTexture, 'metallicRoughnessTexture');
     info(m.normalTexture, 'normalTexture');
     info(m.occlusionTexture, 'occlusionTexture');
     info(m.emissiveTexture, 'emissiveTexture');
-    // Material extensions (clearcoat, sheen, spec-gloss, …) name their textures "*Texture".
+    // Material extensions name their textures "*Texture"; the ones Patina does not read are
+    // never looked at by the reader, so a bad index there cannot hurt.
     for (const [name, ext] of Object.entries(m.extensions ?? {})) {
-      if (!isObj(ext)) continue;
+      if (!isObj(ext) || !READABLE.has(name)) continue;
       for (const [key, value] of Object.entries(ext)) {
         if (/Texture$/.test(key)) info(value as TextureInfoJson, `${name}.${key}`);
       }
