@@ -1,9 +1,8 @@
-import { expect, test } from '@playwright/test';
+import { expect, test, type Page } from '@playwright/test';
 import { boot, coverage, diffFraction, screenshotPng } from './util';
 
-test('WEBGL_lose_context: loss then restore brings the same picture back', async ({ page }) => {
-  await boot(page, 'model=robot');
-  const before = await screenshotPng(page);
+/** Loses the WebGL context through WEBGL_lose_context, then restores it; waits for both. */
+async function loseAndRestoreContext(page: Page): Promise<void> {
   await page.evaluate(() => {
     const gl = (document.getElementById('view') as HTMLCanvasElement).getContext('webgl2')!;
     (window as any).__lose = gl.getExtension('WEBGL_lose_context');
@@ -12,6 +11,12 @@ test('WEBGL_lose_context: loss then restore brings the same picture back', async
   await expect.poll(() => page.evaluate(() => window.patina.info().contextLost)).toBe(true);
   await page.evaluate(() => (window as any).__lose.restoreContext());
   await expect.poll(() => page.evaluate(() => window.patina.info().contextLost)).toBe(false);
+}
+
+test('WEBGL_lose_context: loss then restore brings the same picture back', async ({ page }) => {
+  await boot(page, 'model=robot');
+  const before = await screenshotPng(page);
+  await loseAndRestoreContext(page);
   const after = await screenshotPng(page);
   expect(coverage(after)).toBeGreaterThan(0.03);
   expect(diffFraction(before, after)).toBeLessThan(0.001);
@@ -21,14 +26,7 @@ test('context restore rebuilds the water study and a transparent background from
   await boot(page, 'preset=water-4-octaves&t=2&bg=transparent');
   const before = await screenshotPng(page);
   expect(before.data[3], 'the corner is transparent').toBe(0);
-  await page.evaluate(() => {
-    const gl = (document.getElementById('view') as HTMLCanvasElement).getContext('webgl2')!;
-    (window as any).__lose = gl.getExtension('WEBGL_lose_context');
-    (window as any).__lose.loseContext();
-  });
-  await expect.poll(() => page.evaluate(() => window.patina.info().contextLost)).toBe(true);
-  await page.evaluate(() => (window as any).__lose.restoreContext());
-  await expect.poll(() => page.evaluate(() => window.patina.info().contextLost)).toBe(false);
+  await loseAndRestoreContext(page);
   const after = await screenshotPng(page);
   expect(after.data[3], 'still transparent after the restore').toBe(0);
   expect(diffFraction(before, after)).toBeLessThan(0.001);

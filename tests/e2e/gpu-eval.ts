@@ -32,7 +32,20 @@ export interface FragmentSpec {
  * the included files; the entry is added under a virtual name.
  */
 export function evalFragment(spec: FragmentSpec, sources: Readonly<Record<string, string>>): string {
-  const entry = '<virtual>/noise-eval.frag.glsl';
+  return modeSwitchFragment('<virtual>/noise-eval.frag.glsl', spec, ['  vec3 p = texelFetch(u_points, ivec2(gl_FragCoord.xy), 0).xyz;'], sources);
+}
+
+/**
+ * The shared shape of the evaluation shaders: includes, the point texture, `inputs` (lines that
+ * read the point), then modes[u_mode] into o_value; with the enums' named constants prepended, as
+ * the app's program cache does for every program.
+ */
+function modeSwitchFragment(
+  entry: string,
+  spec: { readonly includes: readonly string[]; readonly modes: readonly string[] },
+  inputs: readonly string[],
+  sources: Readonly<Record<string, string>>,
+): string {
   const text = [
     '#version 300 es',
     'precision highp float;',
@@ -42,14 +55,13 @@ export function evalFragment(spec: FragmentSpec, sources: Readonly<Record<string
     'uniform int u_mode;',
     'out vec4 o_value;',
     'void main() {',
-    '  vec3 p = texelFetch(u_points, ivec2(gl_FragCoord.xy), 0).xyz;',
+    ...inputs,
     '  switch (u_mode) {',
     ...spec.modes.map((m, i) => `    case ${i}: o_value = ${m}; break;`),
     '    default: o_value = vec4(0.0);',
     '  }',
     '}',
   ].join('\n');
-  // The app's program cache prepends the enums' named constants to every program; so do we.
   return withDefines(resolveIncludes(entry, { ...sources, [entry]: text }), ENUM_CONSTANTS).code;
 }
 
@@ -244,25 +256,7 @@ export function evalWideFragment(spec: WideFragmentSpec, sources: Readonly<Recor
   const k = spec.texelsPerPoint;
   if (!(k >= 1 && size % k === 0)) throw new Error(`texelsPerPoint ${k} must divide the size ${size}`);
   const fetches = Array.from({ length: k }, (_, j) => `texelFetch(u_points, ivec2(gl_FragCoord.xy) + ivec2(0, ${j * (size / k)}), 0)`);
-  const entry = '<virtual>/wide-eval.frag.glsl';
-  const text = [
-    '#version 300 es',
-    'precision highp float;',
-    'precision highp int;',
-    ...spec.includes.map((f) => `#include "${f}"`),
-    'uniform highp sampler2D u_points;',
-    'uniform int u_mode;',
-    'out vec4 o_value;',
-    'void main() {',
-    `  vec4 t[${k}] = vec4[${k}](${fetches.join(', ')});`,
-    '  switch (u_mode) {',
-    ...spec.modes.map((m, i) => `    case ${i}: o_value = ${m}; break;`),
-    '    default: o_value = vec4(0.0);',
-    '  }',
-    '}',
-  ].join('\n');
-  // The app's program cache prepends the enums' named constants to every program; so do we.
-  return withDefines(resolveIncludes(entry, { ...sources, [entry]: text }), ENUM_CONSTANTS).code;
+  return modeSwitchFragment('<virtual>/wide-eval.frag.glsl', spec, [`  vec4 t[${k}] = vec4[${k}](${fetches.join(', ')});`], sources);
 }
 
 /**
