@@ -125,10 +125,11 @@ test.describe('desktop', () => {
     expect(preset?.model, 'a preset with a model other than the default teapot').toBeTruthy();
     const model = preset!.model!;
     await page.locator('#preset-select').selectOption(preset!.id);
+    // The description shows as the preset is chosen, for 8 s: check it before waiting for the model.
+    await expect(page.locator('.message.info')).toContainText(preset!.label);
     await expect.poll(() => page.evaluate(() => window.patina.get())).toEqual(presetParams(preset!));
     await expect.poll(() => page.evaluate(() => window.patina.info().model)).toContain(model);
     await expect(page.locator('#model-select')).toHaveValue(model);
-    await expect(page.locator('.message.info')).toContainText(preset!.label);
   });
 
   test('the frame monitor never asks for frames: an idle page with the panel draws none', async ({ page }) => {
