@@ -88,6 +88,8 @@ export class App {
   lastError: string | null = null;
   /** Resolves after the next frame has been drawn (tests, screenshots, load()). */
   private frameWaiters: (() => void)[] = [];
+  /** CSS pixels of the canvas covered by the UI on each side (setViewInsets). */
+  private viewInsets = { left: 0, right: 0, top: 0, bottom: 0 };
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -221,6 +223,19 @@ export class App {
     for (const w of waiters) w();
   }
 
+  /**
+   * CSS pixels of the canvas the UI covers on each side (the panel on a desktop): the model is
+   * framed in the rest. Omitted sides are 0. Redraws when it changes.
+   */
+  setViewInsets(insets: { left?: number; right?: number; top?: number; bottom?: number }): void {
+    const px = (v: number | undefined): number => (typeof v === 'number' && Number.isFinite(v) && v > 0 ? v : 0);
+    const next = { left: px(insets.left), right: px(insets.right), top: px(insets.top), bottom: px(insets.bottom) };
+    const now = this.viewInsets;
+    if (next.left === now.left && next.right === now.right && next.top === now.top && next.bottom === now.bottom) return;
+    this.viewInsets = next;
+    this.requestRender();
+  }
+
   /** Freezes the clock at `seconds` (the ?t= of shared links and tests) and redraws. */
   setTime(seconds: number): void {
     this.time = seconds;
@@ -230,6 +245,11 @@ export class App {
   /** The frame to draw now: the renderer keeps no scene state of its own. */
   private frameDescription(width: number, height: number): Frame {
     const params = this.store.peek();
+    // Insets as fractions of the canvas' CSS size: a screenshot at any scale frames alike.
+    const { left, right, top, bottom } = this.viewInsets;
+    const cssW = this.canvas.clientWidth || 1;
+    const cssH = this.canvas.clientHeight || 1;
+    this.camera.setInsets({ left: left / cssW, right: right / cssW, top: top / cssH, bottom: bottom / cssH });
     let scene = null;
     if (params.study === 'water') scene = this.water ??= new WaterScene(this.gl, this.renderer.programs);
     return { model: this.gpuModel, camera: this.camera, params, time: this.time, scene, transparent: this.options.alpha ?? false, width, height };

@@ -17,6 +17,7 @@ import { Toolbar } from './ui/toolbar';
 import { createActions } from './ui/actions';
 import { startUrlSync } from './ui/url-sync';
 import { installHideKey } from './ui/hide-key';
+import { watchPanelInsets } from './ui/view-insets';
 import type { FrameMonitor } from './ui/monitor';
 import { EmbedBridge, discoverParentOrigin } from './embed/bridge';
 import { OriginPolicy, eventMessage } from './embed/protocol';
@@ -141,12 +142,16 @@ async function boot(): Promise<void> {
       messages,
     );
     const actions = createActions(s, messages, document.getElementById('settings-input') as HTMLInputElement);
+    let panelInsets: { update(): void } | null = null;
     const panel = new Panel(store, actions, {
       container: panelRoot,
       startClosed: window.matchMedia(PHONE_QUERY).matches,
       storage: safeLocalStorage(),
+      onToggle: () => panelInsets?.update(),
     });
     monitor = panel.monitor;
+    // Frame the model in the part of the canvas the panel leaves free (embeds and controls=0 keep the whole canvas).
+    panelInsets = watchPanelInsets({ panel: panelRoot, canvas, isOpen: () => panel.open, onChange: (right) => app.setViewInsets({ right }) });
     installHideKey([toolbarEl, panelRoot], canvas);
     installDropZone(document.body, document.getElementById('drop-hint')!, (files) => void s.load(files).catch(() => {}));
   } else {

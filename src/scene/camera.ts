@@ -49,6 +49,22 @@ const UP: readonly [number, number, number] = [0, 1, 0];
 
 const clamp = (v: number, lo: number, hi: number): number => Math.min(hi, Math.max(lo, v));
 
+/**
+ * How much of the viewport each side has covered by something drawn over it (a side panel), as a
+ * fraction of the viewport's width (left, right) or height (top, bottom). Fractions, not pixels,
+ * so a screenshot at 2× the canvas size frames the model exactly like the screen.
+ */
+export interface ViewInsets {
+  left: number;
+  right: number;
+  top: number;
+  bottom: number;
+}
+
+export const NO_INSETS: Readonly<ViewInsets> = Object.freeze({ left: 0, right: 0, top: 0, bottom: 0 });
+/** Insets beyond this leave too little to frame in; they are clamped. */
+export const MAX_INSET = 0.45;
+
 /** Wraps an angle in degrees to (-180, 180]. */
 export function wrapDegrees(deg: number): number {
   const r = 180 - ((((180 - deg) % 360) + 360) % 360);
@@ -62,6 +78,11 @@ function copyState(s: CameraState): CameraState {
 
 export class OrbitCamera {
   state: CameraState;
+  /**
+   * The covered parts of the viewport: projection() centres the view in what is left (a lens
+   * shift). Not part of the pose (links, home, equals ignore it): it follows the page layout.
+   */
+  insets: ViewInsets = { ...NO_INSETS };
   /** The state reset() returns to: DEFAULT_CAMERA overlaid with the constructor argument. */
   home: CameraState;
 
@@ -158,9 +179,30 @@ export class OrbitCamera {
     return mat4.lookAt(out, e, this.state.target, UP);
   }
 
+  /** Sets the covered fractions of the viewport (clamped to [0, MAX_INSET]; non-finite → 0). */
+  setInsets(insets: Partial<ViewInsets>): void {
+    const f = (v: number | undefined): number => (typeof v === 'number' && Number.isFinite(v) ? clamp(v, 0, MAX_INSET) : 0);
+    this.insets = { left: f(insets.left), right: f(insets.right), top: f(insets.top), bottom: f(insets.bottom) };
+  }
+
+  /**
+   * Perspective projection whose centre (the view axis, through the target) lands in the middle
+   * of the viewport's free part: the centred perspective followed by a shift in NDC, an off-axis
+   * frustum like three.js's setViewOffset with an unchanged scale. The free part spans NDC x ∈
+   * [−1 + 2·left, 1 − 2·right], so its centre is at x = left − right (y: bottom − top).
+   */
   projection(aspect: number, out: mat4 = mat4.create()): mat4 {
     const a = Number.isFinite(aspect) && aspect > 0 ? aspect : 1;
-    return mat4.perspective(out, this.state.fovY * DEG, a, NEAR, FAR);
+    mat4.perspective(out, this.state.fovY * DEG, a, NEAR, FAR);
+    const { left, right, top, bottom } = this.insets;
+    const sx = left - right;
+    const sy = bottom - top;
+    // x_clip += sx · w_clip (likewise y): the row of w added to the rows of x and y.
+    for (let col = 0; col < 4; col++) {
+      out[col * 4] += sx * out[col * 4 + 3];
+      out[col * 4 + 1] += sy * out[col * 4 + 3];
+    }
+    return out;
   }
 
   /** Field-wise comparison with tolerance; yaw is compared modulo 360. */

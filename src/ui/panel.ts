@@ -24,6 +24,8 @@ export interface PanelOptions {
   /** Start with the whole panel collapsed (phone-sized screens). */
   startClosed: boolean;
   storage?: Storage | null;
+  /** The whole panel was opened or collapsed (the view's framing follows it). */
+  onToggle?: () => void;
 }
 
 const STORAGE_KEY = 'patina.panel.v1';
@@ -111,7 +113,10 @@ export class Panel {
       if (performance.now() - pointerAt > 800) this.showHelpFor(e.target as Element);
     });
     this.gui.onOpenClose((changed) => {
-      if (changed === this.gui) return;
+      if (changed === this.gui) {
+        this.options.onToggle?.();
+        return;
+      }
       const path = changed.domElement.dataset.path;
       if (!path) return;
       this.remembered.open[path] = !changed._closed;
@@ -274,6 +279,11 @@ export class Panel {
       else this.proxy[def.id] = v;
       for (const c of this.controllers.get(def.id) ?? []) c.updateDisplay();
     }
+  }
+
+  /** Whether the controls show (the panel is not collapsed to its title bar). */
+  get open(): boolean {
+    return !this.gui._closed;
   }
 
   get hidden(): boolean {

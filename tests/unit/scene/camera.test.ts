@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { mat4, vec3 } from 'gl-matrix';
-import { DEFAULT_CAMERA, FAR, NEAR, OrbitCamera, wrapDegrees } from '../../../src/scene/camera';
+import { mat4, vec3, vec4 } from 'gl-matrix';
+import { DEFAULT_CAMERA, FAR, MAX_INSET, NEAR, OrbitCamera, wrapDegrees } from '../../../src/scene/camera';
 
 const close = (a: ArrayLike<number>, b: ArrayLike<number>, eps = 1e-6): void => {
   expect(a.length).toBe(b.length);
@@ -164,5 +164,56 @@ describe('OrbitCamera', () => {
     const cam = new OrbitCamera();
     cam.set({ yaw: Number.NaN, pitch: Infinity, distance: Number.NaN, target: [Number.NaN, 0, 0] });
     expect(cam.state).toEqual(DEFAULT_CAMERA);
+  });
+});
+
+/** Pixel position (x right, y down) of world point `p` on a `w`×`h` viewport. */
+function toPixels(cam: OrbitCamera, p: [number, number, number], w: number, h: number): [number, number] {
+  const vp = mat4.multiply(mat4.create(), cam.projection(w / h), cam.view());
+  const c = vec4.transformMat4(vec4.create(), [p[0], p[1], p[2], 1], vp);
+  return [((c[0] / c[3] + 1) / 2) * w, ((1 - c[1] / c[3]) / 2) * h];
+}
+
+describe('OrbitCamera view insets (off-centre projection)', () => {
+  it('puts the target in the middle of the free part of the viewport', () => {
+    const w = 1100, h = 640, panel = 308; // the desktop panel: 300 px wide, 8 px from the edge
+    const cam = new OrbitCamera({ yaw: 30, pitch: 20, target: [0.2, -0.1, 0.3] });
+    cam.setInsets({ right: panel / w });
+    const [x, y] = toPixels(cam, cam.state.target, w, h);
+    expect(x).toBeCloseTo((w - panel) / 2, 3);
+    expect(y).toBeCloseTo(h / 2, 3);
+    cam.setInsets({ left: 0.1, top: 0.2 });
+    const [x2, y2] = toPixels(cam, cam.state.target, w, h);
+    expect(x2).toBeCloseTo(0.1 * w + (0.9 * w) / 2, 3);
+    expect(y2).toBeCloseTo(0.2 * h + (0.8 * h) / 2, 3);
+  });
+
+  it('only shifts the picture: every point moves by the same pixels, so sizes and depth stay', () => {
+    const w = 900, h = 600;
+    const centred = new OrbitCamera({ yaw: -40, pitch: 10 });
+    const shifted = new OrbitCamera({ yaw: -40, pitch: 10 });
+    shifted.setInsets({ right: 0.3 });
+    for (const p of [[0, 0, 0], [1, 0, 0], [0, 1, 0], [-0.7, 0.4, 0.9], [0.5, -0.8, -0.6]] as [number, number, number][]) {
+      const a = toPixels(centred, p, w, h);
+      const b = toPixels(shifted, p, w, h);
+      expect(b[0] - a[0], `${p}`).toBeCloseTo(-0.3 * w / 2, 3);
+      expect(b[1] - a[1], `${p}`).toBeCloseTo(0, 3);
+    }
+    // Depth (z and w rows) is untouched.
+    const pa = centred.projection(w / h), pb = shifted.projection(w / h);
+    for (const i of [2, 3, 6, 7, 10, 11, 14, 15]) expect(pb[i]).toBe(pa[i]);
+  });
+
+  it('no insets is exactly the centred perspective; insets are clamped and not part of the pose', () => {
+    const cam = new OrbitCamera();
+    const centred = mat4.perspective(mat4.create(), Math.PI / 4, 4 / 3, NEAR, FAR);
+    cam.setInsets({ right: 0.2 });
+    cam.setInsets({});
+    expect(Array.from(cam.projection(4 / 3))).toEqual(Array.from(centred));
+    cam.setInsets({ right: 5, left: -1, top: Number.NaN });
+    expect(cam.insets).toEqual({ left: 0, right: MAX_INSET, top: 0, bottom: 0 });
+    expect(cam.equals(DEFAULT_CAMERA)).toBe(true);
+    cam.reset();
+    expect(cam.insets.right).toBe(MAX_INSET);
   });
 });

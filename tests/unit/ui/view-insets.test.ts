@@ -1,0 +1,23 @@
+import { describe, expect, it } from 'vitest';
+import { coveredRight, type Rect } from '../../../src/ui/view-insets';
+
+const rect = (left: number, top: number, width: number, height: number): Rect => ({ left, top, width, height, right: left + width, bottom: top + height });
+
+describe('coveredRight', () => {
+  const canvas = rect(0, 0, 1100, 640);
+
+  it('a desktop panel on the right covers from its left edge to the canvas edge', () => {
+    expect(coveredRight(rect(792, 8, 300, 600), canvas)).toBe(308);
+  });
+
+  it('hidden, collapsed (null), empty, or a bottom sheet covers nothing', () => {
+    expect(coveredRight(null, canvas)).toBe(0);
+    expect(coveredRight(rect(0, 0, 0, 0), canvas)).toBe(0);
+    expect(coveredRight(rect(8, 400, 1084, 232), canvas)).toBe(0); // phone layout: spans the width
+  });
+
+  it('a panel outside the canvas covers nothing', () => {
+    expect(coveredRight(rect(792, 700, 300, 100), canvas)).toBe(0);
+    expect(coveredRight(rect(1200, 8, 300, 600), canvas)).toBe(0);
+  });
+});
