@@ -14,6 +14,8 @@ import { Messages, showFatal } from './ui/messages';
 import { installDropZone } from './ui/drop-zone';
 import { Panel } from './ui/panel';
 import { Toolbar } from './ui/toolbar';
+import { LightingIndicator } from './ui/lighting';
+import { PARAMS } from './params/schema';
 import { createActions } from './ui/actions';
 import { startUrlSync } from './ui/url-sync';
 import { installHideKey } from './ui/hide-key';
@@ -140,6 +142,11 @@ async function boot(): Promise<void> {
         fileInput: document.getElementById('file-input') as HTMLInputElement,
       },
       messages,
+    );
+    new LightingIndicator(
+      store,
+      { status: document.getElementById('lighting-status')!, button: document.getElementById('lighting-switch') as HTMLButtonElement },
+      PARAMS,
     );
     const actions = createActions(s, messages, document.getElementById('settings-input') as HTMLInputElement);
     let panelInsets: { update(): void } | null = null;

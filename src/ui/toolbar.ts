@@ -1,5 +1,7 @@
 // The toolbar: model picker, "Open file…" and the preset picker (grouped by thesis figure).
-// It reflects the session (a preset or the API may change the model) and drives it.
+// It reflects the session (a preset or the API may change the model) and drives it. The model
+// picker names what is on screen: while the water study draws its own grid it says "Water grid"
+// (an entry that cannot be chosen), and picking a model then leaves the study.
 
 import { appendGroupedOptions } from './grouped-select';
 import { PRESETS, PRESET_BY_ID } from '../params/presets';
@@ -15,6 +17,9 @@ export interface ToolbarElements {
 }
 
 const OTHER = '';
+/** Value of the model picker's entry for the water study's own grid (never a model id: ids are words). */
+const WATER_GRID = '#water-grid';
+export const WATER_GRID_LABEL = 'Water grid';
 
 export class Toolbar {
   constructor(
@@ -25,7 +30,11 @@ export class Toolbar {
     const { modelSelect, presetSelect, openButton, fileInput } = els;
     for (const m of session.models) modelSelect.add(new Option(m.label, m.id));
     modelSelect.addEventListener('change', () => {
-      if (modelSelect.value !== OTHER) void session.load(modelSelect.value).catch(() => {});
+      const id = modelSelect.value;
+      if (!session.models.some((m) => m.id === id)) return;
+      // The water study draws its grid instead of any model: choosing one means seeing it.
+      if (session.store.peek().study === 'water') session.store.set({ study: 'none' });
+      void session.load(id).catch(() => {});
     });
     openButton.addEventListener('click', () => fileInput.click());
     fileInput.addEventListener('change', async () => {
@@ -54,7 +63,7 @@ export class Toolbar {
     });
 
     session.on((e) => {
-      if (e.type === 'model') this.showModel();
+      if (e.type === 'model' || (e.type === 'params' && e.changed.has('study'))) this.showModel();
       if (e.type === 'preset') this.showPreset();
     });
     this.showModel();
@@ -64,6 +73,7 @@ export class Toolbar {
   /** Pre-selects a model before it has loaded (the first load from the URL). */
   showModel(pending?: string): void {
     const sel = this.els.modelSelect;
+    if (this.showStudyScene()) return;
     const ref = pending ?? this.session.modelRef;
     const bundled = ref !== null && this.session.models.some((m) => m.id === ref);
     let other = sel.querySelector<HTMLOptionElement>('option[data-other]');
@@ -80,6 +90,25 @@ export class Toolbar {
     other.textContent = ref === null ? (this.session.app.modelName ? '(local file)' : '(none)') : '(from URL)';
     other.title = ref ?? this.session.app.modelName ?? '';
     sel.value = OTHER;
+  }
+
+  /** While the water study is on, the picker says so; returns whether it is. */
+  private showStudyScene(): boolean {
+    const sel = this.els.modelSelect;
+    let entry = sel.querySelector<HTMLOptionElement>('option[data-study]');
+    if (this.session.store.peek().study !== 'water') {
+      entry?.remove();
+      return false;
+    }
+    if (!entry) {
+      entry = new Option(WATER_GRID_LABEL, WATER_GRID);
+      entry.dataset.study = 'water';
+      entry.disabled = true; // shown, not chosen: the study's parameters switch it
+      entry.title = 'The water study draws its own grid. Choose a model to leave the study.';
+      sel.add(entry, 0);
+    }
+    sel.value = WATER_GRID;
+    return true;
   }
 
   private showPreset(): void {

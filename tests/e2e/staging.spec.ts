@@ -4,6 +4,8 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { boot, isObjectPixel, screenshotPng, waitIdle } from './util';
+import { PARAMS } from '../../src/params/schema';
+import { ENVIRONMENT_ID, environmentParam } from '../../src/ui/lighting';
 
 const DESKTOP = { width: 1100, height: 640 };
 
@@ -87,4 +89,47 @@ test('on a phone the panel is a bottom sheet: open or not, the model is centred 
   await expect(page.locator('#controls > button.lil-title')).toHaveAttribute('aria-expanded', 'true');
   const c = await settledCentre(page);
   expect(Math.abs(c.x - 375 / 2)).toBeLessThanOrEqual(2);
+});
+
+test('the toolbar names what is on screen: the water study says "Water grid", leaving it shows the model again', async ({ page }) => {
+  await boot(page);
+  const model = page.getByRole('combobox', { name: 'Model' });
+  const shown = model.locator('option:checked');
+  await expect(shown).toHaveText('Utah teapot');
+  await page.evaluate(() => window.patina.preset('water-4-octaves'));
+  await page.evaluate(() => window.patina.time(2)); // a still moment: no frames keep coming
+  await expect(shown).toHaveText('Water grid');
+  await expect(shown, 'shown, not a choice').toBeDisabled();
+  await page.evaluate(() => window.patina.set({ study: 'none' }));
+  await expect(shown).toHaveText('Utah teapot');
+  await expect(model.locator('option', { hasText: 'Water grid' })).toHaveCount(0);
+
+  // Picking a model while the water shows leaves the study, so the model is what is seen.
+  await page.evaluate(() => window.patina.preset('water-4-octaves'));
+  await expect(shown).toHaveText('Water grid');
+  await model.selectOption('vase');
+  await expect.poll(() => page.evaluate(() => window.patina.info().model)).toContain('vase');
+  expect(await page.evaluate(() => window.patina.get().study)).toBe('none');
+  await expect(shown).toHaveText('Vase');
+});
+
+test('the lighting indicator says which lighting is in use; the switch shows only with an environment parameter', async ({ page }) => {
+  await page.setViewportSize(DESKTOP);
+  await boot(page);
+  const status = page.locator('#lighting-status');
+  await expect(status).toHaveText('Thesis lighting: four point lights');
+  await expect(status).toHaveAttribute('role', 'status');
+  const button = page.locator('#lighting-switch');
+  if (!environmentParam(PARAMS)) {
+    await expect(button).toBeHidden();
+    return;
+  }
+  // Once the schema has `environment` (none | studio | …), one button flips thesis ↔ studio.
+  await button.click();
+  await expect.poll(() => page.evaluate((id) => (window.patina.get() as Record<string, unknown>)[id], ENVIRONMENT_ID)).toBe('studio');
+  await expect(status).toContainText('Studio');
+  await expect(button).toHaveText('Use thesis lighting');
+  await button.click();
+  await expect.poll(() => page.evaluate((id) => (window.patina.get() as Record<string, unknown>)[id], ENVIRONMENT_ID)).toBe('none');
+  await expect(status).toHaveText('Thesis lighting: four point lights');
 });
