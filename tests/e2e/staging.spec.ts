@@ -2,6 +2,7 @@
 // the projection, not a smaller canvas), the toolbar's model label follows what is on screen, and
 // the lighting indicator.
 import { expect, test, type Page } from '@playwright/test';
+import AxeBuilder from '@axe-core/playwright';
 import type { PNG } from 'pngjs';
 import { boot, isObjectPixel, screenshotPng, waitIdle } from './util';
 import { PARAMS } from '../../src/params/schema';
@@ -100,6 +101,8 @@ test('the toolbar names what is on screen: the water study says "Water grid", le
   await page.evaluate(() => window.patina.time(2)); // a still moment: no frames keep coming
   await expect(shown).toHaveText('Water grid');
   await expect(shown, 'shown, not a choice').toBeDisabled();
+  const axe = await new AxeBuilder({ page }).include('#toolbar').analyze();
+  expect(axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual([]);
   await page.evaluate(() => window.patina.set({ study: 'none' }));
   await expect(shown).toHaveText('Utah teapot');
   await expect(model.locator('option', { hasText: 'Water grid' })).toHaveCount(0);
