@@ -4,7 +4,8 @@
 //   node scripts/make-models.mjs [--out DIR]      (default DIR: public/models)
 //
 // Deterministic: the same inputs always give byte-identical files. All geometry is right-handed,
-// Y up, counter-clockwise front faces, outward normals; one metallic-roughness material per model.
+// Y up, counter-clockwise front faces, outward normals; metallic-roughness materials (one per model,
+// except the robot's paint and steel and the sphere grid's 49).
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -12,9 +13,10 @@ import { buildDocument, sceneTriangleCount, toGLB } from './models/gltf.mjs';
 import { grid, uvSphere } from './models/primitives.mjs';
 import { teapotMesh } from './models/teapot.mjs';
 import { vaseMesh } from './models/vase.mjs';
-import { staircaseMesh } from './models/staircase.mjs';
+import { staircaseModel } from './models/staircase.mjs';
 import { robotModel } from './models/robot.mjs';
 import { earringMesh } from './models/earring.mjs';
+import { bowlMesh, roundedCubeMesh, sphereGridModel } from './models/shapes.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 export const DEFAULT_OUT_DIR = resolve(here, '..', 'public', 'models');
@@ -26,7 +28,8 @@ const single = (id, mesh) => ({ meshes: { [id]: mesh }, root: { name: id, mesh: 
 
 /**
  * The models, in manifest order. Each returns { meshes, root } (see models/gltf.mjs).
- * @type {{ id: string, label: string, material: { baseColor: number[], metallic: number, roughness: number }, build: () => any }[]}
+ * A model with several materials returns them from build() ({ materials, meshMaterials }) instead.
+ * @type {{ id: string, label: string, material?: { baseColor: number[], metallic: number, roughness: number, doubleSided?: boolean }, build: () => any }[]}
  */
 export const MODELS = [
   {
@@ -45,7 +48,7 @@ export const MODELS = [
     id: 'staircase',
     label: 'Industrial staircase',
     material: { baseColor: [0.55, 0.56, 0.58], metallic: 0, roughness: 0.6 },
-    build: () => single('staircase', staircaseMesh()),
+    build: () => staircaseModel(),
   },
   {
     id: 'robot',
@@ -71,6 +74,23 @@ export const MODELS = [
     material: { baseColor: [0.1, 0.25, 0.35], metallic: 0, roughness: 0.15 },
     build: () => single('grid', grid({ size: 1, divisions: 128, tangents: true })),
   },
+  {
+    id: 'rounded-cube',
+    label: 'Rounded cube',
+    material: { baseColor: [0.8, 0.8, 0.8], metallic: 0, roughness: 0.5 },
+    build: () => single('rounded-cube', roundedCubeMesh()),
+  },
+  {
+    id: 'bowl',
+    label: 'Bowl',
+    material: { baseColor: [0.8, 0.8, 0.8], metallic: 0, roughness: 0.5 },
+    build: () => single('bowl', bowlMesh()),
+  },
+  {
+    id: 'sphere-grid',
+    label: 'Sphere grid (metallic × roughness)',
+    build: () => sphereGridModel(),
+  },
 ];
 
 /**
@@ -82,12 +102,18 @@ export async function main({ outDir = DEFAULT_OUT_DIR, log = console.log } = {})
   mkdirSync(outDir, { recursive: true });
   const index = [];
   for (const model of MODELS) {
-    const { meshes, root } = model.build();
+    const { meshes, root, materials, meshMaterials } = model.build();
+    const checked = new Set(); // the sphere grid shares one mesh among 49 nodes: check it once
     for (const [key, mesh] of Object.entries(meshes)) {
+      if (checked.has(mesh)) continue;
+      checked.add(mesh);
       const agree = mesh.windingAgreement();
       if (agree < 0.99) throw new Error(`${model.id}/${key}: winding agrees with normals for only ${(agree * 100).toFixed(1)}%`);
     }
-    const doc = buildDocument({ name: model.id, material: { name: `${model.id}_material`, ...model.material }, meshes, root });
+    const doc = buildDocument({
+      name: model.id, meshes, root, materials, meshMaterials,
+      material: model.material && { name: `${model.id}_material`, ...model.material },
+    });
     const glb = await toGLB(doc);
     writeFileSync(join(outDir, `${model.id}.glb`), glb);
     const triangles = sceneTriangleCount(doc);

@@ -189,7 +189,8 @@ export function roundedBox(size, { radius = 0.1, bevelSegments = 4, center = [0,
         if (v3.len(d) < 1e-12) d = [...f.n];
         const n = v3.normalize(d);
         const q = v3.add(v3.add(cl, v3.scale(n, r)), center);
-        const uv = [a / (cu.length - 1), 1 - b / (cv.length - 1)];
+        // UVs follow the position across the face, so the flat middle gets most of the texture.
+        const uv = [(cu[a] - cu[0]) / (cu[cu.length - 1] - cu[0]), 1 - (cv[b] - cv[0]) / (cv[cv.length - 1] - cv[0])];
         row.push(m.vertex(q, n, uv));
       }
       idx.push(row);

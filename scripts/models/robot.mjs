@@ -1,8 +1,11 @@
 // Robot made of primitives with a node hierarchy. Meshes are shared between nodes (joints, limbs,
 // hands, feet, eyes), so node transforms do the placing. Faces +Z, stands on y = 0, about 2.4 tall.
+// Two materials: painted panels (body, head, limbs, feet; textured, see robot-textures.mjs) and
+// bare steel for the joints, neck, hands, eyes and antenna.
 import { xf } from './mesh.mjs';
 import { cylinder, roundedBox, uvSphere } from './primitives.mjs';
 import { quatAxisAngle, quatMul } from './gltf.mjs';
+import { robotTextures } from './robot-textures.mjs';
 
 /** Cylinder hanging down from the node origin: y ∈ [−length, 0]. */
 function limb(radius, length) {
@@ -102,5 +105,12 @@ export function robotModel() {
       ],
     }],
   };
-  return { meshes, root };
+  const PAINTED = ['body', 'head', 'upperArm', 'forearm', 'leg', 'foot'];
+  const meshMaterials = Object.fromEntries(Object.keys(meshes).map((k) => [k, PAINTED.includes(k) ? 'robot_paint' : 'robot_steel']));
+  const materials = {
+    // Factors 1: the textures carry the colour, roughness and metalness.
+    robot_paint: { name: 'robot_paint', baseColor: [1, 1, 1], metallic: 1, roughness: 1, textures: robotTextures() },
+    robot_steel: { name: 'robot_steel', baseColor: [0.8, 0.8, 0.82], metallic: 1, roughness: 0.3 },
+  };
+  return { meshes, root, materials, meshMaterials };
 }

@@ -112,7 +112,32 @@ export const PRESETS: readonly Preset[] = [
       waterResolution: '256',
     },
   })),
+  // Figure 10: LearnOpenGL's metallic × roughness grid, each sphere with its own material.
+  {
+    id: 'fig10',
+    label: 'Sphere grid, metallic × roughness',
+    group: 'Figure 10 — PBR parameters',
+    doc: 'Seven rows rising in metallic (bottom 0, top 1) and seven columns falling in roughness (left 1, right 0.05): highlights tighten and brighten towards the top right.',
+    model: 'sphere-grid',
+    params: { materialOverride: false, shading: 'pbr' },
+  },
   // Figures 11–12: Phong vs PBR.
+  {
+    id: 'fig11-pbr',
+    label: 'Earring, PBR',
+    group: 'Figures 11–12 — Phong vs PBR',
+    doc: 'The metal earring with Cook-Torrance shading: the hoop and the pendant reflect in the albedo\'s colour, with no diffuse part.',
+    model: 'earring',
+    params: { ...METAL, shading: 'pbr' },
+  },
+  {
+    id: 'fig11-phong',
+    label: 'Earring, Phong',
+    group: 'Figures 11–12 — Phong vs PBR',
+    doc: 'The same earring with Blinn-Phong: a diffuse grey body with white highlights, which reads as plastic rather than metal.',
+    model: 'earring',
+    params: { ...METAL, shading: 'phong' },
+  },
   {
     id: 'fig12-pbr',
     label: 'Robot, PBR',
