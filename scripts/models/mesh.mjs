@@ -233,6 +233,42 @@ export class Mesh {
     return this;
   }
 
+  /**
+   * Per-vertex tangents from the UV layout (Lengyel 2001, "Computing Tangent Space Basis Vectors
+   * for an Arbitrary Mesh"): T along +u, w = ±1 so that cross(N, T)·w runs along +v, as glTF
+   * expects. Vertices on an axis or in a UV-less patch get any tangent perpendicular to N.
+   */
+  computeTangents() {
+    const n = this.vertexCount;
+    const tan = new Float64Array(3 * n), bit = new Float64Array(3 * n);
+    for (let t = 0; t < this.indices.length; t += 3) {
+      const ids = [this.indices[t], this.indices[t + 1], this.indices[t + 2]];
+      const [p0, p1, p2] = ids.map((i) => this.pos(i));
+      const [u0, u1, u2] = ids.map((i) => [this.uvs[2 * i], this.uvs[2 * i + 1]]);
+      const e1 = v3.sub(p1, p0), e2 = v3.sub(p2, p0);
+      const du1 = u1[0] - u0[0], dv1 = u1[1] - u0[1], du2 = u2[0] - u0[0], dv2 = u2[1] - u0[1];
+      const det = du1 * dv2 - du2 * dv1;
+      if (Math.abs(det) < 1e-20) continue;
+      const r = 1 / det;
+      const sdir = v3.scale(v3.sub(v3.scale(e1, dv2), v3.scale(e2, dv1)), r);
+      const tdir = v3.scale(v3.sub(v3.scale(e2, du1), v3.scale(e1, du2)), r);
+      for (const i of ids) {
+        for (let k = 0; k < 3; k++) { tan[3 * i + k] += sdir[k]; bit[3 * i + k] += tdir[k]; }
+      }
+    }
+    this.tangents = [];
+    for (let i = 0; i < n; i++) {
+      const N = this.nrm(i);
+      let T = [tan[3 * i], tan[3 * i + 1], tan[3 * i + 2]];
+      T = v3.normalize(v3.sub(T, v3.scale(N, v3.dot(N, T))));
+      if (v3.len(T) < 0.5) T = v3.normalize(v3.cross(N, Math.abs(N[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0]));
+      const B = [bit[3 * i], bit[3 * i + 1], bit[3 * i + 2]];
+      const w = v3.dot(v3.cross(N, T), B) < 0 ? -1 : 1;
+      this.tangents.push(T[0], T[1], T[2], w);
+    }
+    return this;
+  }
+
   /** Drops triangles whose area is below `minArea` (e.g. at collapsed patch poles). */
   dropDegenerate(minArea = 1e-12) {
     const keep = [];

@@ -106,6 +106,8 @@ export function robotModel() {
     }],
   };
   const PAINTED = ['body', 'head', 'upperArm', 'forearm', 'leg', 'foot'];
+  // The paint's normal map needs a tangent space (the validator warns without one).
+  for (const k of PAINTED) meshes[k].computeTangents();
   const meshMaterials = Object.fromEntries(Object.keys(meshes).map((k) => [k, PAINTED.includes(k) ? 'robot_paint' : 'robot_steel']));
   const materials = {
     // Factors 1: the textures carry the colour, roughness and metalness.

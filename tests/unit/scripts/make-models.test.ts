@@ -7,6 +7,7 @@ import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { NodeIO, type Document } from '@gltf-transform/core';
+import { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..', '..');
@@ -21,16 +22,30 @@ interface ValidatorReport {
 interface GltfValidator {
   validateBytes(data: Uint8Array, options?: Record<string, unknown>): Promise<ValidatorReport>;
 }
+interface TextureInfo { index: number; texCoord?: number }
 interface GltfJson {
   accessors: { componentType: number; count: number; type: string; min?: number[]; max?: number[] }[];
   meshes: { primitives: { attributes: Record<string, number>; indices?: number; material?: number; mode?: number }[] }[];
-  materials: { pbrMetallicRoughness?: { baseColorFactor?: number[]; metallicFactor?: number; roughnessFactor?: number } }[];
+  materials: {
+    name?: string;
+    pbrMetallicRoughness?: {
+      baseColorFactor?: number[]; metallicFactor?: number; roughnessFactor?: number;
+      baseColorTexture?: TextureInfo; metallicRoughnessTexture?: TextureInfo;
+    };
+    normalTexture?: TextureInfo; occlusionTexture?: TextureInfo;
+  }[];
+  textures?: { source: number }[];
+  images?: { bufferView: number; mimeType: string }[];
+  bufferViews: { byteOffset?: number; byteLength: number }[];
+  nodes: { name?: string; mesh?: number; translation?: number[]; children?: number[] }[];
 }
 
-const EXPECTED_IDS = ['teapot', 'vase', 'staircase', 'robot', 'earring', 'sphere', 'grid'];
+const EXPECTED_IDS = ['teapot', 'vase', 'staircase', 'robot', 'earring', 'sphere', 'grid', 'rounded-cube', 'bowl', 'sphere-grid'];
 /** Models whose surface is not closed: no signed-volume check (the teapot has open lid/spout gaps). */
 const OPEN = new Set(['teapot', 'grid']);
 const METALLIC = new Set(['teapot', 'earring']);
+/** Material count where a model has more than one: the robot's paint and steel, one per sphere. */
+const MATERIALS: Record<string, number> = { robot: 2, 'sphere-grid': 49 };
 
 /** gltf-validator ships no type declarations: load it through a non-literal specifier. */
 async function loadValidator(): Promise<GltfValidator> {
@@ -95,6 +110,53 @@ function geometryStats(doc: Document): GeometryStats {
   return stats;
 }
 
+type Prim = ReturnType<ReturnType<Document['getRoot']>['listMeshes']>[number]['listPrimitives'] extends () => (infer P)[] ? P : never;
+
+/** Fraction of triangles whose three vertex normals are not all equal (smooth-shaded). */
+function smoothTriangleFraction(prim: Prim): number {
+  const n = prim.getAttribute('NORMAL')!.getArray()!, idx = prim.getIndices()!.getArray()!;
+  let smooth = 0;
+  for (let t = 0; t < idx.length; t += 3) {
+    const [a, b, c] = [idx[t], idx[t + 1], idx[t + 2]];
+    const same = (i: number, j: number) => Math.abs(n[3 * i] * n[3 * j] + n[3 * i + 1] * n[3 * j + 1] + n[3 * i + 2] * n[3 * j + 2] - 1) < 1e-6;
+    if (!same(a, b) || !same(a, c)) smooth++;
+  }
+  return smooth / (idx.length / 3);
+}
+
+const posKey = (p: ArrayLike<number>, i: number) => `${Math.round(p[3 * i] * 1e5)},${Math.round(p[3 * i + 1] * 1e5)},${Math.round(p[3 * i + 2] * 1e5)}`;
+
+/** Edges (by position, so UV seams count as joined) used by other than exactly two triangles: cracks or holes. */
+function openEdges(prim: Prim): number {
+  const p = prim.getAttribute('POSITION')!.getArray()!, idx = prim.getIndices()!.getArray()!;
+  const count = new Map<string, number>();
+  for (let t = 0; t < idx.length; t += 3) {
+    for (let e = 0; e < 3; e++) {
+      const a = posKey(p, idx[t + e]), b = posKey(p, idx[t + ((e + 1) % 3)]);
+      if (a === b) continue;
+      const k = a < b ? `${a}|${b}` : `${b}|${a}`;
+      count.set(k, (count.get(k) ?? 0) + 1);
+    }
+  }
+  let open = 0;
+  for (const c of count.values()) if (c !== 2) open++;
+  return open;
+}
+
+/** Positions where coincident vertices carry different normals (hard edges). */
+function creases(prim: Prim): number {
+  const p = prim.getAttribute('POSITION')!.getArray()!, n = prim.getAttribute('NORMAL')!.getArray()!;
+  const first = new Map<string, number>();
+  let hard = 0;
+  for (let i = 0; i < p.length / 3; i++) {
+    const k = posKey(p, i);
+    const j = first.get(k);
+    if (j === undefined) { first.set(k, i); continue; }
+    if (n[3 * i] * n[3 * j] + n[3 * i + 1] * n[3 * j + 1] + n[3 * i + 2] * n[3 * j + 2] < 0.999) hard++;
+  }
+  return hard;
+}
+
 let outDir = '';
 let index: IndexEntry[] = [];
 let validator: GltfValidator;
@@ -151,25 +213,27 @@ describe('make-models', () => {
       expect(report.issues.numWarnings, text).toBe(0);
     });
 
-    it('has one metallic-roughness material and the required attributes', () => {
+    it('has its metallic-roughness materials and the required attributes', () => {
       const json = glbJson(bytes());
-      expect(json.materials).toHaveLength(1);
-      const pbr = json.materials[0].pbrMetallicRoughness ?? {};
-      const metallic = pbr.metallicFactor ?? 1, roughness = pbr.roughnessFactor ?? 1;
-      const base = pbr.baseColorFactor ?? [1, 1, 1, 1];
-      if (METALLIC.has(id)) {
-        expect(metallic).toBe(1);
-        expect(roughness).toBeCloseTo(0.35, 6);
-        expect(base.slice(0, 3)).toEqual([0.9, 0.9, 0.9]);
-      } else {
-        expect(metallic).toBe(0);
-        expect(roughness).toBeGreaterThan(0);
+      expect(json.materials).toHaveLength(MATERIALS[id] ?? 1);
+      if (!MATERIALS[id]) {
+        const pbr = json.materials[0].pbrMetallicRoughness ?? {};
+        const metallic = pbr.metallicFactor ?? 1, roughness = pbr.roughnessFactor ?? 1;
+        const base = pbr.baseColorFactor ?? [1, 1, 1, 1];
+        if (METALLIC.has(id)) {
+          expect(metallic).toBe(1);
+          expect(roughness).toBeCloseTo(0.35, 6);
+          expect(base.slice(0, 3)).toEqual([0.9, 0.9, 0.9]);
+        } else {
+          expect(metallic).toBe(0);
+          expect(roughness).toBeGreaterThan(0);
+        }
       }
-      if (id === 'robot') expect(base).toEqual([1, 1, 1, 1]);
       for (const mesh of json.meshes) {
         for (const prim of mesh.primitives) {
           expect(prim.mode ?? 4).toBe(4);
-          expect(prim.material).toBe(0);
+          expect(prim.material).toBeGreaterThanOrEqual(0);
+          expect(prim.material).toBeLessThan(json.materials.length);
           for (const attr of ['POSITION', 'NORMAL', 'TEXCOORD_0']) expect(prim.attributes[attr], attr).toBeTypeOf('number');
           const position = json.accessors[prim.attributes.POSITION];
           expect(position.min).toHaveLength(3);
@@ -216,6 +280,89 @@ describe('make-models', () => {
     for (let i = 0; i < gn.length; i += 3) expect(gn[i + 1]).toBe(1);
     expect(g.getAttribute('POSITION')!.getMin([])).toEqual([-0.5, 0, -0.5]);
     expect(g.getAttribute('POSITION')!.getMax([])).toEqual([0.5, 0, 0.5]);
+  });
+
+  const readDoc = async (id: string) => new NodeIO().readBinary(new Uint8Array(readFileSync(join(outDir, `${id}.glb`))));
+  const primOf = (doc: Document, mesh: string) => doc.getRoot().listMeshes().find((m) => m.getName() === mesh)!.listPrimitives()[0];
+
+  it('builds the staircase from ≥ 20k triangles: flat grating treads, smooth closed bolts, instanced parts', async () => {
+    const entry = index.find((e) => e.id === 'staircase')!;
+    expect(entry.triangles).toBeGreaterThanOrEqual(20000);
+    const doc = await readDoc('staircase');
+    const meshes = doc.getRoot().listMeshes().map((m) => m.getName()).sort();
+    expect(meshes).toEqual(['bolt', 'frame', 'post', 'tread']);
+    const uses = (name: string) => doc.getRoot().listNodes().filter((n) => n.getMesh()?.getName() === name).length;
+    expect(uses('tread')).toBe(12);
+    expect(uses('bolt')).toBeGreaterThanOrEqual(48);
+    expect(uses('post')).toBeGreaterThanOrEqual(8);
+    // Treads: hard edges everywhere (every triangle flat-shaded), and a grating: many thin bars.
+    const tread = primOf(doc, 'tread');
+    expect(smoothTriangleFraction(tread)).toBe(0);
+    expect(tread.getIndices()!.getCount() / 3).toBeGreaterThan(600);
+    // Bolts: the dome head is smooth-shaded and the whole bolt is closed without cracks.
+    const boltPrim = primOf(doc, 'bolt');
+    expect(smoothTriangleFraction(boltPrim)).toBeGreaterThan(0.5);
+    expect(openEdges(boltPrim)).toBe(0);
+    // Rails and posts: round tubes, smooth along their length.
+    expect(smoothTriangleFraction(primOf(doc, 'post'))).toBeGreaterThan(0.3); // the base plate is flat
+    expect(smoothTriangleFraction(primOf(doc, 'frame'))).toBeGreaterThan(0.5);
+  });
+
+  it('gives the robot painted panels with four PNG textures and bare-steel joints', () => {
+    const json = glbJson(new Uint8Array(readFileSync(join(outDir, 'robot.glb'))));
+    const paint = json.materials.find((m) => m.name === 'robot_paint')!;
+    const steel = json.materials.find((m) => m.name === 'robot_steel')!;
+    const slots = [paint.pbrMetallicRoughness?.baseColorTexture, paint.pbrMetallicRoughness?.metallicRoughnessTexture,
+      paint.occlusionTexture, paint.normalTexture];
+    for (const slot of slots) expect(slot, 'texture slot').toBeDefined();
+    const images = slots.map((t) => json.textures![t!.index].source);
+    expect(new Set(images).size).toBe(4);
+    const buf = new Uint8Array(readFileSync(join(outDir, 'robot.glb')));
+    const binStart = 20 + new DataView(buf.buffer, buf.byteOffset).getUint32(12, true) + 8;
+    for (const i of images) {
+      const img = json.images![i];
+      expect(img.mimeType).toBe('image/png');
+      const view = json.bufferViews[img.bufferView];
+      const png = PNG.sync.read(Buffer.from(buf.subarray(binStart + (view.byteOffset ?? 0), binStart + (view.byteOffset ?? 0) + view.byteLength)));
+      expect([png.width, png.height]).toEqual([256, 256]);
+    }
+    expect(steel.pbrMetallicRoughness?.metallicFactor ?? 1).toBe(1);
+    expect(steel.pbrMetallicRoughness?.baseColorTexture).toBeUndefined();
+    // Both materials are used.
+    const used = new Set(json.meshes.flatMap((m) => m.primitives.map((p) => p.material)));
+    expect(used.size).toBe(2);
+  });
+
+  it('lays out the sphere grid as LearnOpenGL does: 49 materials in order, metallic up the rows, roughness down the columns', () => {
+    const json = glbJson(new Uint8Array(readFileSync(join(outDir, 'sphere-grid.glb'))));
+    expect(json.materials).toHaveLength(49);
+    json.materials.forEach((m, i) => {
+      const r = Math.floor(i / 7), c = i % 7;
+      expect(m.name).toBe(`sphere_r${r}_c${c}`);
+      expect(m.pbrMetallicRoughness!.metallicFactor ?? 1).toBeCloseTo(r / 6, 6);
+      expect(m.pbrMetallicRoughness!.roughnessFactor ?? 1).toBeCloseTo(Math.max(0.05, 1 - c / 6), 6);
+    });
+    const spheres = json.nodes.filter((n) => n.mesh !== undefined);
+    expect(spheres).toHaveLength(49);
+    spheres.forEach((n) => {
+      const i = json.meshes[n.mesh!].primitives[0].material!;
+      expect(n.translation ?? [0, 0, 0]).toEqual([((i % 7) - 3) * 2.5, (Math.floor(i / 7) - 3) * 2.5, 0]);
+    });
+    // One sphere's geometry, stored once.
+    expect(new Set(json.meshes.map((m) => m.primitives[0].attributes.POSITION)).size).toBe(1);
+  });
+
+  it.each(['rounded-cube', 'bowl'])('builds %s welded and smooth: closed, no creases, UVs in 0..1', async (id) => {
+    const prim = (await readDoc(id)).getRoot().listMeshes()[0].listPrimitives()[0];
+    expect(openEdges(prim)).toBe(0);
+    expect(creases(prim)).toBe(0);
+    const uv = prim.getAttribute('TEXCOORD_0')!;
+    expect(Math.min(...uv.getMin([]))).toBeGreaterThanOrEqual(0);
+    expect(Math.max(...uv.getMax([]))).toBeLessThanOrEqual(1);
+    if (id === 'rounded-cube') {
+      expect(prim.getAttribute('POSITION')!.getMin([])).toEqual([-0.5, -0.5, -0.5].map((x) => expect.closeTo(x, 6)));
+      expect(smoothTriangleFraction(prim)).toBeGreaterThan(0.3); // the fillets
+    }
   });
 
   it('keeps the teapot within its triangle budget', () => {
