@@ -21,7 +21,7 @@ test('every bundled model renders (covers at least 3 % of the view)', async ({ p
   const errors = collectErrors(page);
   await boot(page);
   const models = await page.evaluate(() => window.patina.models());
-  expect(models.map((m) => m.id)).toEqual(['teapot', 'vase', 'staircase', 'robot', 'earring', 'sphere', 'grid']);
+  expect(models.map((m) => m.id)).toEqual(['teapot', 'vase', 'staircase', 'robot', 'earring', 'sphere', 'grid', 'rounded-cube', 'bowl', 'sphere-grid']);
   for (const m of models) {
     await page.evaluate((id) => window.patina.load(id), m.id);
     const info = await page.evaluate(() => window.patina.info());
