@@ -16,7 +16,7 @@ const slopedBox = (size, center, angle) => box(size, { uvScale: 1 }).transformed
 /** One grating tread spanning x ∈ [x0, x1], top at yTop, z ∈ [−w/2, w/2]. */
 function tread(x0, x1, yTop, w) {
   const out = new Mesh();
-  const barH = 0.03, barT = 0.005, pitch = 0.03;
+  const barH = 0.03, barT = 0.006, pitch = 0.022;
   const frameT = 0.008;
   const cx = (x0 + x1) / 2, depth = x1 - x0;
   // Side plates (bolted to the stringers) and the back bar.
@@ -41,7 +41,7 @@ function tread(x0, x1, yTop, w) {
   for (let z = -w / 2 + frameT + pitch / 2; z < w / 2 - frameT; z += pitch) {
     out.append(box([gx1 - gx0, barH, barT], { center: [(gx0 + gx1) / 2, yTop - barH / 2, z], uvScale: 1 }));
   }
-  for (let x = gx0 + 0.04; x < gx1 - 0.01; x += 0.05) {
+  for (let x = gx0 + 0.035; x < gx1 - 0.01; x += 0.04) {
     out.append(box([0.006, 0.006, w - 2 * frameT], { center: [x, yTop - 0.003, 0], uvScale: 1 }));
   }
   return out;
