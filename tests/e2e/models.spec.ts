@@ -3,7 +3,7 @@
 
 import { expect, test } from '@playwright/test';
 import type { PNG } from 'pngjs';
-import { boot, collectErrors, coverage, isObjectPixel, screenshotPng, waitIdle } from './util';
+import { boot, collectErrors, coverage, screenshotPng, waitIdle } from './util';
 
 interface SphereStats {
   /** brightest channel value of the sphere's brightest pixel (0–255) */
@@ -15,14 +15,20 @@ interface SphereStats {
 }
 
 /**
- * Splits the object's bounding box into a 7×7 lattice and measures the disc in each cell.
+ * The spheres' albedo is LearnOpenGL's red (0.5, 0, 0): their pixels are red-dominant, unlike the
+ * background and anything grey around them (a floor, an environment), so they alone give the box.
+ */
+const isSpherePixel = (d: ArrayLike<number>, i: number) => d[i] > Math.max(d[i + 1], d[i + 2]) + 12;
+
+/**
+ * Splits the red spheres' bounding box into a 7×7 lattice and measures the disc in each cell.
  * Returned row-major from the bottom-left, like the grid's materials (row = metallic, column = roughness).
  */
 function measureGrid(png: PNG): SphereStats[] {
   let x0 = png.width, y0 = png.height, x1 = -1, y1 = -1;
   for (let y = 0; y < png.height; y++) {
     for (let x = 0; x < png.width; x++) {
-      if (!isObjectPixel(png.data, 4 * (y * png.width + x))) continue;
+      if (!isSpherePixel(png.data, 4 * (y * png.width + x))) continue;
       x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
     }
   }
