@@ -5,6 +5,7 @@
 import { createContext, rendererName } from './gl/context';
 import { Renderer, type Frame } from './render/renderer';
 import { WATER_CAMERA_HOME, WaterScene } from './render/water-scene';
+import { Environment } from './render/environment/environment';
 import type { Defines } from './render/program-cache';
 import { GpuModel, decodeImages } from './render/gpu-model';
 import { OrbitCamera } from './scene/camera';
@@ -12,7 +13,7 @@ import { OrbitControls } from './scene/orbit';
 import { homeCamera } from './scene/framing';
 import { isAnimated } from './params/animation';
 import { ParamStore } from './params/store';
-import { num } from './params/schema';
+import { num, type Params } from './params/schema';
 import type { Asset } from './gltf/asset';
 import { loadModel, type ModelFiles, type ModelSource } from './gltf/load';
 import { readPixelsToPng } from './render/screenshot';
@@ -36,6 +37,8 @@ export interface AppInfo {
   framesDrawn: number;
   programs: number;
   contextLost: boolean;
+  /** Milliseconds the environment light's last build took (null: none built). */
+  environmentBuildMs: number | null;
   /** Work still under way: a frame scheduled, a model loading, or the validator checking one. Tests wait for false. */
   pending: boolean;
 }
@@ -82,6 +85,8 @@ export class App {
   private shaderError: string | null = null;
   /** The water study's scene (grid, height pass), created when the study is first shown. */
   private water: WaterScene | null = null;
+  /** The environment light, created when an environment is first asked for; rebuilt from the parameters after context loss. */
+  private environment: Environment | null = null;
   /** Seconds on the animation clock; advances only while something animates and play is on. */
   time = 0;
   framesDrawn = 0;
@@ -130,7 +135,7 @@ export class App {
         const images = await decodeImages(asset);
         if (this.lost) throw new Error('the WebGL context is lost; the model will be shown when it is restored');
         const next = new GpuModel(this.gl, asset, images);
-        this.renderer.warmUp(next, this.store.peek());
+        this.renderer.warmUp(next, this.store.peek(), this.environmentFor(this.store.peek()));
         this.gpuModel?.dispose();
         this.gpuModel = next;
         this.asset = asset;
@@ -232,7 +237,13 @@ export class App {
     const params = this.store.peek();
     let scene = null;
     if (params.study === 'water') scene = this.water ??= new WaterScene(this.gl, this.renderer.programs);
-    return { model: this.gpuModel, camera: this.camera, params, time: this.time, scene, transparent: this.options.alpha ?? false, width, height };
+    const environment = this.environmentFor(params);
+    return { model: this.gpuModel, camera: this.camera, params, time: this.time, scene, environment, transparent: this.options.alpha ?? false, width, height };
+  }
+
+  private environmentFor(params: Readonly<Params>): Environment | null {
+    if (params.environment === 'none') return null;
+    return (this.environment ??= new Environment(this.gl, this.renderer.programs));
   }
 
   /** The camera home: the water study frames its sheet, anything else frames the model. */
@@ -269,6 +280,7 @@ export class App {
       framesDrawn: this.framesDrawn,
       programs: this.renderer.programs.size,
       contextLost: this.lost,
+      environmentBuildMs: this.environment?.buildMs ?? null,
       pending: this.scheduled !== 0 || this.busy > 0,
     };
   }
@@ -322,6 +334,7 @@ export class App {
       this.scheduled = 0;
       this.gpuModel = null; // its GL handles died with the context
       this.water = null;
+      this.environment = null;
     };
     const onRestored = (): void => {
       this.lost = false;
@@ -344,6 +357,7 @@ export class App {
     this.controls.dispose();
     this.gpuModel?.dispose();
     this.water?.dispose();
+    this.environment?.dispose();
     this.renderer.dispose();
   }
 }

@@ -3,12 +3,12 @@
 import type { Params } from './params/schema';
 import type { Defines } from './render/program-cache';
 
-/** The contract's three, plus Patina's own `water` (the 512 × 512 animated grid of the water study). */
+/** The contract's four (v1.1 adds studio), plus Patina's own `water` (the 512 × 512 animated grid of the water study). */
 /** Grid of the water bench preset (?waterRes= overrides it, for scaling runs). */
 // From the page URL, so only a cast here: store.set checks it against the schema and the bench refuses a bad one.
 const BENCH_WATER_RESOLUTION = (new URLSearchParams(location.search).get('waterRes') ?? '512') as Params['waterResolution'];
 
-export type BenchPreset = 'flat' | 'pbr' | 'corrosion' | 'water';
+export type BenchPreset = 'flat' | 'pbr' | 'corrosion' | 'water' | 'studio';
 
 /** The contract's plain metal: albedo 0.9 linear ≈ sRGB #f3f3f3, metallic 1, roughness 0.35. */
 const CONTRACT_METAL: Partial<Params> = {
@@ -28,6 +28,10 @@ export function benchPresetParams(preset: BenchPreset): Partial<Params> {
     case 'flat':
     case 'pbr':
       return CONTRACT_METAL;
+    case 'studio':
+      // CONTRACT.md §5 v1.1: pbr plus image-based light from the procedural studio, built at
+      // start-up (its cost counts in the time to first frame); the background stays the clear colour.
+      return { ...CONTRACT_METAL, environment: 'studio', environmentIntensity: 1, environmentRotation: 0, backgroundMode: 'color' };
     case 'corrosion':
       // CONTRACT.md §5: h = min(0.1, fbm), bump scale 0.05; albedo mixed towards (0.6, 0.45, 0.3)
       // linear (sRGB #cbb395) by turbulence; roughness mix(0.35, 0.8, fbm·0.5 + 0.5). The bump uses
@@ -57,7 +61,7 @@ export function benchPresetParams(preset: BenchPreset): Partial<Params> {
       // play: false — the page's own clock stands still; renderFrames() advances t by 1/60 per frame.
       return { materialOverride: true, metallic: 0, roughness: 0.08, study: 'water', waterResolution: BENCH_WATER_RESOLUTION, octaves: 4, frequency: 3, play: false };
     default:
-      throw new Error(`unknown bench preset "${String(preset)}" (flat, pbr or corrosion)`);
+      throw new Error(`unknown bench preset "${String(preset)}" (flat, pbr, corrosion, studio or water)`);
   }
 }
 

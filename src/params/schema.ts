@@ -11,6 +11,7 @@
 
 import { PROCEDURAL_PARAMS } from './procedural';
 import { STUDY_PARAMS } from './studies';
+import { ENVIRONMENT_PARAMS } from './environment';
 
 export type Vec3Value = [number, number, number];
 
@@ -192,6 +193,7 @@ const TABLE = [
   ...lightParams(3),
   ...lightParams(4),
   ...RENDERING,
+  ...ENVIRONMENT_PARAMS,
   ...VIEW,
   ...TIME,
 ] as const satisfies readonly ParamDef[];

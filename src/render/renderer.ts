@@ -15,6 +15,8 @@ import { withDerivedDefines } from './procedural-defines';
 import { variantKey } from './include';
 import { ALPHA_MODES } from './enum-defines';
 import type { StudyScene } from './water-scene';
+import type { Environment } from './environment/environment';
+import { ENUM_CONSTANTS } from './enum-defines';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
@@ -41,6 +43,8 @@ export interface Frame {
   time: number;
   /** A nature study's own scene (the water grid), drawn instead of the model. */
   scene: StudyScene | null;
+  /** The environment light (image-based light, background), or null under environment=none. */
+  environment: Environment | null;
   /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
   transparent: boolean;
   width: number;
@@ -69,6 +73,8 @@ interface FrameInputs {
   definesKey: string;
   time: number;
   scene: StudyScene | null;
+  /** The environment whose maps the mesh programs sample (null: the constant ambient term). */
+  environment: Environment | null;
   /** The drawn model's bounding sphere in its own units: noise space 'world' maps back to them. */
   bounds: { center: readonly number[]; radius: number };
   /** Programs whose frame-wide uniforms are already set this frame. */
@@ -113,24 +119,28 @@ export class Renderer {
     return withDerivedDefines(d);
   }
 
-  private frameInputs(params: Readonly<Params>, time: number, scene: StudyScene | null, model: GpuModel | null): FrameInputs {
+  private frameInputs(params: Readonly<Params>, time: number, scene: StudyScene | null, model: GpuModel | null, environment: Environment | null): FrameInputs {
     const defines = { ...paramDefines(params), ...this.options.extraDefines };
+    // No maps (none, not built, or failed): the constant ambient term.
+    if (!environment) defines.ENVIRONMENT = ENUM_CONSTANTS.ENVIRONMENT_NONE;
     const b = model?.asset.bounds;
     // A model collapsed to a point was only centred, not scaled (gltf/normalise.ts).
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
     const uniforms = frameUniforms(params);
-    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, bounds, uploaded: new Set(), shaderError: null };
+    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, uploaded: new Set(), shaderError: null };
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
-  warmUp(model: GpuModel, params: Readonly<Params>): void {
-    const inputs = this.frameInputs(params, 0, null, model);
+  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null): void {
+    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null);
     for (const prim of model.primitives) this.programFor(prim, inputs);
   }
 
   render(frame: Frame): FrameStats {
     const gl = this.gl;
     const { params, camera, width, height } = frame;
+    const lighting = frame.environment?.prepare(params); // before the clear: it draws into its own targets
+    const environment = lighting?.ready ? frame.environment : null;
     gl.viewport(0, 0, width, height);
     const bg = hexToSrgb(str(params, 'background'));
     if (frame.transparent) gl.clearColor(0, 0, 0, 0);
@@ -139,8 +149,8 @@ export class Renderer {
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const prepared = frame.scene?.prepare(params, frame.time);
     const model = prepared ? prepared.model : frame.model;
-    const inputs = this.frameInputs(params, frame.time, frame.scene, model);
-    inputs.shaderError = prepared?.error?.message ?? null;
+    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment);
+    inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? null;
     const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
     if (!model) return stats;
 
@@ -149,6 +159,10 @@ export class Renderer {
     mat4.multiply(this.viewProjection, this.projection, this.view);
     camera.eye(this.eye);
     mat3.normalFromMat4(this.normalMatrix, this.model);
+    if (environment && params.backgroundMode === 'environment' && !frame.transparent) {
+      const error = environment.drawBackground(params, this.viewProjection, this.eye, [0, 0, width, height]);
+      if (error) inputs.shaderError = error.message;
+    }
 
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LEQUAL);
@@ -210,6 +224,7 @@ export class Renderer {
     gl.uniform3fv(program.location('u_modelOrigin'), inputs.bounds.center);
     gl.uniform1f(program.location('u_modelRadius'), inputs.bounds.radius);
     inputs.scene?.bind(program);
+    inputs.environment?.bind(program);
     uploadFrameUniforms(gl, program, inputs.uniforms);
   }
 

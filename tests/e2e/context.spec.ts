@@ -1,17 +1,5 @@
-import { expect, test, type Page } from '@playwright/test';
-import { boot, coverage, diffFraction, screenshotPng } from './util';
-
-/** Loses the WebGL context through WEBGL_lose_context, then restores it; waits for both. */
-async function loseAndRestoreContext(page: Page): Promise<void> {
-  await page.evaluate(() => {
-    const gl = (document.getElementById('view') as HTMLCanvasElement).getContext('webgl2')!;
-    (window as any).__lose = gl.getExtension('WEBGL_lose_context');
-    (window as any).__lose.loseContext();
-  });
-  await expect.poll(() => page.evaluate(() => window.patina.info().contextLost)).toBe(true);
-  await page.evaluate(() => (window as any).__lose.restoreContext());
-  await expect.poll(() => page.evaluate(() => window.patina.info().contextLost)).toBe(false);
-}
+import { expect, test } from '@playwright/test';
+import { boot, coverage, diffFraction, loseAndRestoreContext, screenshotPng } from './util';
 
 test('WEBGL_lose_context: loss then restore brings the same picture back', async ({ page }) => {
   await boot(page, 'model=robot');

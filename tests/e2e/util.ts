@@ -165,3 +165,15 @@ export function meanLuma(png: PNG): number {
   }
   return n ? sum / n : 0;
 }
+
+/** Loses the WebGL context through WEBGL_lose_context, then restores it; waits for both. */
+export async function loseAndRestoreContext(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const gl = (document.getElementById('view') as HTMLCanvasElement).getContext('webgl2')!;
+    (window as any).__lose = gl.getExtension('WEBGL_lose_context');
+    (window as any).__lose.loseContext();
+  });
+  await expect.poll(() => page.evaluate(() => window.patina.info().contextLost)).toBe(true);
+  await page.evaluate(() => (window as any).__lose.restoreContext());
+  await expect.poll(() => page.evaluate(() => window.patina.info().contextLost)).toBe(false);
+}

@@ -4,13 +4,14 @@
 // with PROCEDURAL, the noise field (material/field-sample.glsl), its layers
 // (material/layers.glsl), the bump (bump/procedural-bump.glsl), the relief colour, a nature
 // study (studies/nature-study.glsl) or a pipeline-stage view (material/debug-views.glsl); then
-// the four point lights through Cook-Torrance or Blinn-Phong, ambient, exposure, tone mapping
+// the four point lights through Cook-Torrance or Blinn-Phong, ambient or, with an ENVIRONMENT,
+// image-based light (lighting/ibl.glsl), exposure, tone mapping
 // and sRGB encoding. The in/uniform declarations live here; the small functions before main()
 // only gather them into the chunks' structs.
 //
 // Variant defines: HAS_UV0/1, HAS_TANGENTS, HAS_COLOR_0, HAS_*_MAP with *_UV (0|1), ALPHA_MODE
 // (ALPHA_MODE_OPAQUE, _MASK, _BLEND), DOUBLE_SIDED, MATERIAL_OVERRIDE, SHADING, TONEMAP,
-// UNLIT_FLAT, PROCEDURAL with the schema's procedural defines (src/params/procedural.ts,
+// UNLIT_FLAT, ENVIRONMENT, PROCEDURAL with the schema's procedural defines (src/params/procedural.ts,
 // studies.ts) and NOISE_GRADIENT. Enum defines are compared with their named constants
 // (render/enum-defines.ts), never with digits.
 
@@ -22,6 +23,9 @@ precision highp float;
 #include "material/normal.glsl"
 #include "material/gltf-material.glsl"
 #include "lighting/point-lights.glsl"
+#if ENVIRONMENT != ENVIRONMENT_NONE
+#include "lighting/ibl.glsl"
+#endif
 #ifdef PROCEDURAL
 #include "material/field-sample.glsl"
 #include "material/layers.glsl"
@@ -90,6 +94,16 @@ uniform vec3 u_lightColor[LIGHT_COUNT];
 uniform float u_lightIntensity[LIGHT_COUNT];
 uniform float u_ambient;
 uniform float u_exposure;
+#if ENVIRONMENT != ENVIRONMENT_NONE
+// Image-based light (render/environment/): the prefiltered cube, its last mip, the split-sum
+// LUT, the SH9 irradiance, world → environment rotation, intensity (schema).
+uniform samplerCube u_environmentSpecular;
+uniform float u_environmentMaxLod;
+uniform sampler2D u_brdfLut;
+uniform vec3 u_environmentSh[9];
+uniform mat3 u_environmentRotation;
+uniform float u_environmentIntensity;
+#endif
 
 #ifdef PROCEDURAL
 // The noise field (schema group Noise) and its layers; see src/params/procedural.ts.
@@ -271,7 +285,13 @@ void main() {
 #endif
 
   // ---- Lighting and output -----------------------------------------------------------------
-  vec3 color = u_ambient * s.albedo * s.ao
+#if ENVIRONMENT != ENVIRONMENT_NONE
+  vec3 ambient = u_environmentIntensity * s.ao
+               * environmentLight(s, u_environmentSpecular, u_environmentMaxLod, u_brdfLut, u_environmentSh, u_environmentRotation);
+#else
+  vec3 ambient = u_ambient * s.albedo * s.ao;
+#endif
+  vec3 color = ambient
              + shadePointLights(s, u_lightOn, u_lightPosition, u_lightColor, u_lightIntensity)
              + gltfEmissive(factors, texels);
 #ifdef PROCEDURAL

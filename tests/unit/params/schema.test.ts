@@ -13,6 +13,10 @@ const ENGINE_UNIFORMS = new Set([
   'u_baseColorFactor', 'u_metallicFactor', 'u_roughnessFactor', 'u_normalScale', 'u_occlusionStrength', 'u_emissive', 'u_alphaCutoff',
   'u_baseColorMap', 'u_metallicRoughnessMap', 'u_normalMap', 'u_occlusionMap', 'u_emissiveMap',
   'u_baseColorUvTransform', 'u_metallicRoughnessUvTransform', 'u_normalUvTransform', 'u_occlusionUvTransform', 'u_emissiveUvTransform',
+  // the environment light (render/environment/): its maps in the mesh, its build passes, its background
+  'u_environmentSpecular', 'u_environmentMaxLod', 'u_brdfLut', 'u_environmentSh', 'u_environmentRotation',
+  'u_face', 'u_size', 'u_source', 'u_sourceSize', 'u_levelRoughness', 'u_sampleCount', 'u_lod',
+  'u_inverseViewProjection', 'u_viewport', 'u_backgroundLod',
 ]);
 
 function declaredUniforms(code: string): Set<string> {

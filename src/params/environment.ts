@@ -1,0 +1,39 @@
+// Schema entries of the environment light: a procedural surrounding (no image files) that the
+// GPU renders into a cube map and prefilters once, lighting the model by image-based light
+// (src/render/environment/, src/shaders/lighting/ibl.glsl). `none` keeps the thesis' own
+// lighting: the four point lights and the constant ambient term. The point lights add on top.
+
+import type { ParamDef } from './schema';
+
+const G = 'Environment';
+
+export const ENVIRONMENT_PARAMS = [
+  {
+    id: 'environment', group: G, label: 'Environment', type: 'enum', default: 'none', define: 'ENVIRONMENT',
+    options: [
+      { value: 'none', label: 'None (thesis lighting)' },
+      { value: 'studio', label: 'Studio soft boxes' },
+      { value: 'sky', label: 'Sky with fBm clouds' },
+      { value: 'sunset', label: 'Sunset' },
+    ],
+    doc: "What surrounds the model and lights it from every direction. None is the thesis' constant ambient term; the others replace it with image-based light: a photographer's studio of soft boxes, an outdoor sky made of the thesis' own fBm clouds (chapter 1 lighting chapter 2) with a sun, or a low evening sun. Metals need one, since they show nothing but what they reflect.",
+  },
+  {
+    id: 'environmentIntensity', group: G, label: 'Intensity', type: 'number', default: 1, min: 0, max: 4, step: 0.05,
+    uniform: 'u_environmentIntensity',
+    doc: 'Multiplies the light coming from the environment (diffuse and reflected alike), like turning the whole surrounding brighter.',
+  },
+  {
+    id: 'environmentRotation', group: G, label: 'Rotation (°)', type: 'number', default: 0, min: -180, max: 180, step: 1,
+    doc: 'Turns the environment about the vertical axis, moving the soft boxes or the sun around the model without rebuilding anything.',
+  },
+  {
+    id: 'backgroundMode', group: G, label: 'Background', type: 'enum', default: 'color',
+    options: [
+      { value: 'color', label: 'Colour' },
+      { value: 'environment', label: 'Environment (blurred)' },
+    ],
+    doc: 'What is drawn behind the model: the plain background colour, or the environment itself, blurred so it does not compete with the model.',
+  },
+] as const satisfies readonly ParamDef[];
+
