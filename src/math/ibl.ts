@@ -19,6 +19,11 @@ const normalize = (a: Readonly<Vec3>): Vec3 => {
   const l = Math.hypot(a[0], a[1], a[2]);
   return [a[0] / l, a[1] / l, a[2] / l];
 };
+/** v mirrored about the unit half vector h: 2 (v·h) h − v. */
+const reflectAbout = (v: Readonly<Vec3>, h: Readonly<Vec3>): Vec3 => {
+  const k = 2 * dot(v, h);
+  return [k * h[0] - v[0], k * h[1] - v[1], k * h[2] - v[2]];
+};
 const cross = (a: Readonly<Vec3>, b: Readonly<Vec3>): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 
 // --- environment/sampling.glsl ----------------------------------------------------------
@@ -58,12 +63,11 @@ export function integrateSplitSum(NdotV: number, roughness: number, count: numbe
   let b = 0;
   for (let i = 0; i < count; i++) {
     const H = importanceSampleGgx(hammersley(i, count), N, alpha);
-    let VdotH = dot(V, H);
-    const L: Vec3 = [2 * VdotH * H[0] - V[0], 2 * VdotH * H[1] - V[1], 2 * VdotH * H[2] - V[2]];
+    const L = reflectAbout(V, H);
     const NdotL = L[2];
     if (NdotL <= 0) continue;
     const NdotH = Math.max(H[2], 0);
-    VdotH = Math.max(VdotH, 0);
+    const VdotH = Math.max(dot(V, H), 0);
     const G = geometrySchlickGGX(NdotV, k) * geometrySchlickGGX(NdotL, k);
     const Gvis = (G * VdotH) / (NdotH * NdotV);
     const Fc = Math.pow(1 - VdotH, 5);
@@ -193,7 +197,7 @@ function ggxConvolve(read: (L: Vec3, pdf: number) => number, R: Readonly<Vec3>, 
   for (let i = 0; i < count; i++) {
     const H = importanceSampleGgx(hammersley(i, count), R, alpha);
     const NdotH = dot(R, H);
-    const L: Vec3 = [2 * NdotH * H[0] - R[0], 2 * NdotH * H[1] - R[1], 2 * NdotH * H[2] - R[2]];
+    const L = reflectAbout(R, H);
     const NdotL = dot(R, L);
     if (NdotL <= 0) continue;
     sum += read(L, distributionGGX(NdotH, roughness) * 0.25) * NdotL;

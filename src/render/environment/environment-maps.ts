@@ -86,27 +86,21 @@ export function buildEnvironmentMaps(
 
     // 2. the prefiltered levels, reading the source's mips
     const pre = prefilterProgram as Program;
-    gl.useProgram(pre.handle);
-    gl.activeTexture(gl.TEXTURE0);
-    gl.bindTexture(gl.TEXTURE_CUBE_MAP, source);
-    gl.uniform1i(pre.location('u_source'), 0);
+    useWithSource(gl, pre, source);
     gl.uniform1f(pre.location('u_sourceSize'), SOURCE_SIZE);
     for (let level = 0; level < SPECULAR_LEVELS; level++) {
       const size = SPECULAR_SIZE >> level;
       gl.uniform1f(pre.location('u_levelRoughness'), level / (SPECULAR_LEVELS - 1));
       gl.uniform1i(pre.location('u_sampleCount'), prefilterSampleCount(level));
       drawFaces(gl, pre, specular, level, size);
-      }
+    }
 
     // 3. the SH9 irradiance: nine fragments, one coefficient each, read back once
     const shTarget = texture2d(gl, gl.RGBA32F, 9, 1);
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, shTarget, 0);
     gl.viewport(0, 0, 9, 1);
     const shp = shProgram as Program;
-    gl.useProgram(shp.handle);
-    gl.activeTexture(gl.TEXTURE0);
-    gl.bindTexture(gl.TEXTURE_CUBE_MAP, source);
-    gl.uniform1i(shp.location('u_source'), 0);
+    useWithSource(gl, shp, source);
     gl.uniform1f(shp.location('u_lod'), SH_LEVEL);
     gl.uniform1i(shp.location('u_size'), SOURCE_SIZE >> SH_LEVEL);
     gl.drawArrays(gl.TRIANGLES, 0, 3);
@@ -117,6 +111,14 @@ export function buildEnvironmentMaps(
   });
   gl.deleteTexture(source);
   return { specular, maxLod: SPECULAR_LEVELS - 1, sh, buildMs: performance.now() - t0 };
+}
+
+/** Makes `program` current with the source cube on unit 0 as its u_source. */
+function useWithSource(gl: WebGL2RenderingContext, program: Program, source: WebGLTexture): void {
+  gl.useProgram(program.handle);
+  gl.activeTexture(gl.TEXTURE0);
+  gl.bindTexture(gl.TEXTURE_CUBE_MAP, source);
+  gl.uniform1i(program.location('u_source'), 0);
 }
 
 /** Draws `program` into the six faces of `cube`'s `level` (width `size`). */
