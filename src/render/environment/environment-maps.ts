@@ -40,8 +40,6 @@ export interface EnvironmentMaps {
   maxLod: number;
   /** 9 RGB SH coefficients of the irradiance / π (cosine lobe applied). */
   sh: Float32Array;
-  /** Milliseconds the build took on the CPU clock, GPU work included (the SH read-back waits for it). */
-  buildMs: number;
 }
 
 /** The split-sum LUT, once per context: (A, B) at (n·v, roughness), RG16F, linear filtering. */
@@ -67,7 +65,6 @@ export function buildEnvironmentMaps(
   environmentDefine: number,
   format: SpecularFormat = 'R11F_G11F_B10F',
 ): EnvironmentMaps | ShaderError {
-  const t0 = performance.now();
   const defines: Defines = { ENVIRONMENT: environmentDefine };
   const sourceProgram = programs.get(FULLSCREEN_VS, SOURCE_FS, defines);
   const prefilterProgram = programs.get(FULLSCREEN_VS, PREFILTER_FS, {});
@@ -110,7 +107,7 @@ export function buildEnvironmentMaps(
     gl.deleteTexture(shTarget);
   });
   gl.deleteTexture(source);
-  return { specular, maxLod: SPECULAR_LEVELS - 1, sh, buildMs: performance.now() - t0 };
+  return { specular, maxLod: SPECULAR_LEVELS - 1, sh };
 }
 
 /** Makes `program` current with the source cube on unit 0 as its u_source. */

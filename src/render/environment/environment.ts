@@ -26,6 +26,7 @@ export class Environment {
   private lut: WebGLTexture | null = null;
   private key = '';
   private error: ShaderError | null = null;
+  private lastBuildMs: number | null = null;
   private toEnvironment = mat3.create();
   private rotation = mat4.create();
   private inverseViewProjection = mat4.create();
@@ -36,16 +37,20 @@ export class Environment {
     private format: SpecularFormat = 'R11F_G11F_B10F',
   ) {}
 
-  /** Milliseconds the last build took, or null before the first. */
+  /**
+   * Milliseconds the last build took on the CPU clock: its programs' compiles, the LUT on the first
+   * build, and the GPU work (the SH read-back waits for it). Null before the first.
+   */
   get buildMs(): number | null {
-    return this.maps?.buildMs ?? null;
+    return this.lastBuildMs;
   }
 
-  /** Builds the maps the parameters ask for (if not already built); null when none is in use or on an error. */
+  /** Builds the maps the parameters ask for unless they are built already; ready is false under none or after an error. */
   prepare(params: Readonly<Params>): { ready: boolean; error: ShaderError | null } {
     const gl = this.gl;
     if (params.environment === 'none') return { ready: false, error: null };
     if (params.environment !== this.key) {
+      const t0 = performance.now();
       this.key = params.environment;
       this.disposeMaps();
       this.error = null;
@@ -53,12 +58,15 @@ export class Environment {
         this.error = new ShaderError('environment light needs EXT_color_buffer_float (float render targets), which this GPU lacks');
       } else {
         const lut = this.lut ?? buildBrdfLut(gl, this.programs);
-        const maps = lut instanceof ShaderError ? lut : buildEnvironmentMaps(gl, this.programs, enumIndex(ENVIRONMENT_DEF, params.environment), this.format);
         if (lut instanceof ShaderError) this.error = lut;
-        else this.lut = lut;
-        if (maps instanceof ShaderError) this.error = maps;
-        else this.maps = maps;
+        else {
+          this.lut = lut;
+          const maps = buildEnvironmentMaps(gl, this.programs, enumIndex(ENVIRONMENT_DEF, params.environment), this.format);
+          if (maps instanceof ShaderError) this.error = maps;
+          else this.maps = maps;
+        }
       }
+      this.lastBuildMs = performance.now() - t0;
     }
     mat4.fromYRotation(this.rotation, (-params.environmentRotation * Math.PI) / 180);
     mat3.fromMat4(this.toEnvironment, this.rotation);
