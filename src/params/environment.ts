@@ -12,8 +12,8 @@ export const ENVIRONMENT_PARAMS = [
     id: 'environment', group: G, label: 'Environment', type: 'enum', default: 'none', define: 'ENVIRONMENT',
     options: [
       { value: 'none', label: 'None (thesis lighting)' },
-      { value: 'studio', label: 'Studio soft boxes' },
-      { value: 'sky', label: 'Sky with fBm clouds' },
+      { value: 'studio', label: 'Studio' },
+      { value: 'sky', label: 'Sky' },
       { value: 'sunset', label: 'Sunset' },
     ],
     doc: "What surrounds the model and lights it from every direction. None is the thesis' constant ambient term; the others replace it with image-based light: a photographer's studio of soft boxes, an outdoor sky made of the thesis' own fBm clouds (chapter 1 lighting chapter 2) with a sun, or a low evening sun. Metals need one, since they show nothing but what they reflect.",

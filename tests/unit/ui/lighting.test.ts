@@ -12,11 +12,12 @@ const environment: EnumParam = {
   ],
   doc: 'Image-based light from a procedural environment.',
 };
-const withEnvironment: readonly ParamDef[] = [...PARAMS, environment];
+const withEnvironment: readonly ParamDef[] = [...(PARAMS as readonly ParamDef[]).filter((p) => p.id !== ENVIRONMENT_ID), environment];
 
 describe('environmentParam', () => {
   it('finds an environment enum with a none and a studio option, by id', () => {
     expect(environmentParam(withEnvironment)).toBe(environment);
+    expect(environmentParam(PARAMS)?.id, "the schema's own").toBe(ENVIRONMENT_ID);
   });
 
   it('is null without one, or when it cannot switch between thesis and studio', () => {
