@@ -21,6 +21,7 @@ const CONTRACT_METAL: Partial<Params> = {
   exposure: 1,
   ambient: 0.03,
   background: '#0d0d0d',
+  environment: 'none', // the contract's lighting is the four point lights and a constant ambient
 };
 
 export function benchPresetParams(preset: BenchPreset): Partial<Params> {

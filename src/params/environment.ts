@@ -9,14 +9,14 @@ const G = 'Environment';
 
 export const ENVIRONMENT_PARAMS = [
   {
-    id: 'environment', group: G, label: 'Environment', type: 'enum', default: 'none', define: 'ENVIRONMENT',
+    id: 'environment', group: G, label: 'Environment', type: 'enum', default: 'studio', define: 'ENVIRONMENT',
     options: [
       { value: 'none', label: 'None (thesis lighting)' },
       { value: 'studio', label: 'Studio' },
       { value: 'sky', label: 'Sky' },
       { value: 'sunset', label: 'Sunset' },
     ],
-    doc: "What surrounds the model and lights it from every direction. None is the thesis' constant ambient term; the others replace it with image-based light: a photographer's studio of soft boxes, an outdoor sky made of the thesis' own fBm clouds (chapter 1 lighting chapter 2) with a sun, or a low evening sun. Metals need one, since they show nothing but what they reflect.",
+    doc: "What surrounds the model and lights it from every direction. None is the thesis' constant ambient term; the others replace it with image-based light: a photographer's studio of soft boxes, an outdoor sky made of the thesis' own fBm clouds (chapter 1 lighting chapter 2) with a sun, or a low evening sun. Metals need one, since they show nothing but what they reflect. The default scene and Patina's own looks use the studio; every thesis preset uses none.",
   },
   {
     id: 'environmentIntensity', group: G, label: 'Intensity', type: 'number', default: 1, min: 0, max: 4, step: 0.05,

@@ -52,12 +52,20 @@ function thresholdSweep(
   });
 }
 
-export const PRESETS: readonly Preset[] = [
+/** Our own looks, lit by the studio environment (the default); every other preset is a thesis figure or study. */
+const STUDIO_LOOKS: ReadonlySet<string> = new Set(['default', 'weathered-bronze', 'painted-steel-chipped']);
+
+/** A thesis preset keeps the thesis' own lighting: the four point lights and a constant ambient term. */
+function withThesisLighting(preset: Preset): Preset {
+  return STUDIO_LOOKS.has(preset.id) ? preset : { ...preset, params: { environment: 'none', ...preset.params } };
+}
+
+const ALL_PRESETS: readonly Preset[] = [
   {
     id: 'default',
     label: 'Default',
     group: 'Patina',
-    doc: "The model's own material under four white point lights.",
+    doc: "The model's own material in the studio environment, with four white point lights on top.",
     params: {},
   },
   // Chapter 1: nature studies (Figures 4–8).
@@ -303,6 +311,8 @@ export const PRESETS: readonly Preset[] = [
     },
   },
 ];
+
+export const PRESETS: readonly Preset[] = ALL_PRESETS.map(withThesisLighting);
 
 export const PRESET_BY_ID: ReadonlyMap<string, Preset> = new Map(PRESETS.map((p) => [p.id, p]));
 

@@ -17,12 +17,17 @@ function origins(): { app: string; host: string } {
 async function openHost(page: Page, extra = ''): Promise<Frame> {
   const { app, host } = origins();
   await page.goto(`${host}/embed.html?app=${encodeURIComponent(`${app}/`)}${extra}`);
+  // An embed draws nothing while it is scrolled out of view (by design), and its first frame is
+  // what `ready` waits for: bring it on screen, as a reader scrolling to it would.
+  await page.locator('#patina').scrollIntoViewIfNeeded();
   let found: Frame | undefined;
   await expect
     .poll(() => (found = page.frames().find((f) => f.url().startsWith(app) && f.url().includes('embed=1'))) !== undefined, { timeout: 30_000 })
     .toBe(true);
   const frame = found!;
-  await frame.waitForFunction(() => !!window.patina, undefined, { timeout: 60_000 });
+  // Poll on a timer, not on animation frames: Chromium throttles rendering in a cross-origin
+  // iframe scrolled out of the 320×240 viewport, and rAF polling could then wait forever.
+  await frame.waitForFunction(() => !!window.patina, undefined, { timeout: 60_000, polling: 100 });
   await frame.evaluate(() => window.patina.ready);
   return frame;
 }

@@ -47,7 +47,7 @@ test('golden: default scene', async () => {
 });
 
 test('golden: Phong vs PBR (thesis Figures 11–12), and they differ', async () => {
-  await boot(page, 'model=robot');
+  await boot(page, 'model=robot&environment=none'); // the thesis' lighting, as in its figures
   await page.evaluate(() => window.patina.set({ materialOverride: true, shading: 'pbr' }));
   const pbr = await screenshotPng(page);
   await page.evaluate(() => window.patina.set({ shading: 'phong' }));

@@ -36,7 +36,7 @@ test('vertex colours tint the base colour', async ({ page }) => {
 });
 
 test('emissive with KHR_materials_emissive_strength glows with the lights off', async ({ page }) => {
-  await boot(page);
+  await boot(page, 'environment=none'); // no environment light either: only the emission
   await page.evaluate(() => window.patina.set({ light1On: false, light2On: false, light3On: false, light4On: false }));
   const doc = quadDocument(false);
   const material = doc.getRoot().listMaterials()[0].setEmissiveFactor([0, 0.2, 0]);
@@ -107,7 +107,7 @@ test('no WebGL2: a clear message in place of the canvas', async ({ page }) => {
 });
 
 test('lights: switching all four off leaves only the ambient term', async ({ page }) => {
-  await boot(page, 'model=sphere');
+  await boot(page, 'model=sphere&environment=none'); // the thesis' lighting: point lights and a constant ambient
   const lit = meanLuma(await screenshotPng(page));
   await page.evaluate(() => window.patina.set({ light1On: false, light2On: false, light3On: false, light4On: false }));
   const dark = meanLuma(await screenshotPng(page));

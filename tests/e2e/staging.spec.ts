@@ -116,21 +116,19 @@ test('the toolbar names what is on screen: the water study says "Water grid", le
   await expect(shown).toHaveText('Vase');
 });
 
-test('the lighting indicator says which lighting is in use; the switch shows only with an environment parameter', async ({ page }) => {
+test('the lighting indicator says which lighting is in use; one switch flips between thesis and studio lighting', async ({ page }) => {
   await page.setViewportSize(DESKTOP);
-  await boot(page);
+  await boot(page, 'preset=fig18c'); // a thesis preset: the thesis' lighting
   const status = page.locator('#lighting-status');
   await expect(status).toHaveText('Thesis lighting: four point lights');
   await expect(status).toHaveAttribute('role', 'status');
   const button = page.locator('#lighting-switch');
-  if (!environmentParam(PARAMS)) {
-    await expect(button).toBeHidden();
-    return;
-  }
-  // Once the schema has `environment` (none | studio | …), one button flips thesis ↔ studio.
+  expect(environmentParam(PARAMS), 'the schema has the environment parameter').not.toBeNull();
+  // One button flips thesis ↔ studio.
+  await expect(button).toHaveText('Use studio lighting');
   await button.click();
   await expect.poll(() => page.evaluate((id) => (window.patina.get() as Record<string, unknown>)[id], ENVIRONMENT_ID)).toBe('studio');
-  await expect(status).toContainText('Studio');
+  await expect(status).toHaveText('Studio lighting and the point lights');
   await expect(button).toHaveText('Use thesis lighting');
   await button.click();
   await expect.poll(() => page.evaluate((id) => (window.patina.get() as Record<string, unknown>)[id], ENVIRONMENT_ID)).toBe('none');
