@@ -13,10 +13,9 @@ import { frameUniforms, hexToSrgb, paramDefines, uploadFrameUniforms, type Frame
 import { SHADER_SOURCES } from './shader-sources';
 import { withDerivedDefines } from './procedural-defines';
 import { variantKey } from './include';
-import { ALPHA_MODES } from './enum-defines';
+import { ALPHA_MODES, ENUM_CONSTANTS } from './enum-defines';
 import type { StudyScene } from './water-scene';
 import type { Environment } from './environment/environment';
-import { ENUM_CONSTANTS } from './enum-defines';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
@@ -119,14 +118,20 @@ export class Renderer {
     return withDerivedDefines(d);
   }
 
-  private frameInputs(params: Readonly<Params>, time: number, scene: StudyScene | null, model: GpuModel | null, environment: Environment | null): FrameInputs {
+  private frameInputs(
+    params: Readonly<Params>,
+    time: number,
+    scene: StudyScene | null,
+    model: GpuModel | null,
+    environment: Environment | null,
+    uniforms: readonly FrameUniform[] = frameUniforms(params),
+  ): FrameInputs {
     const defines = { ...paramDefines(params), ...this.options.extraDefines };
     // No maps (none, not built, or failed): the constant ambient term.
     if (!environment) defines.ENVIRONMENT = ENUM_CONSTANTS.ENVIRONMENT_NONE;
     const b = model?.asset.bounds;
     // A model collapsed to a point was only centred, not scaled (gltf/normalise.ts).
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
-    const uniforms = frameUniforms(params);
     return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, uploaded: new Set(), shaderError: null };
   }
 
@@ -147,9 +152,10 @@ export class Renderer {
     else gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.depthMask(true);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    const prepared = frame.scene?.prepare(params, frame.time);
+    const uniforms = frameUniforms(params); // converted once: the study's passes and every mesh program share it
+    const prepared = frame.scene?.prepare(params, frame.time, uniforms);
     const model = prepared ? prepared.model : frame.model;
-    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment);
+    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms);
     inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? null;
     const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
     if (!model) return stats;

@@ -5,7 +5,7 @@
 
 import { ShaderError } from '../gl/program';
 import { WATER_PASS_PARAMS, type Params } from '../params/schema';
-import { frameUniforms, paramDefines, uploadFrameUniforms } from './uniforms';
+import { paramDefines, uploadFrameUniforms, type FrameUniform } from './uniforms';
 import type { ProgramCache } from './program-cache';
 
 export const WATER_VS = 'entry/fullscreen.vert.glsl';
@@ -29,8 +29,8 @@ export class WaterPass {
     private programs: ProgramCache,
   ) {}
 
-  /** Renders the map for `grid` under `params` at `time`; the texture, or a ShaderError. */
-  update(grid: WaterGrid, params: Readonly<Params>, time: number): WebGLTexture | ShaderError {
+  /** Renders the map for `grid` under `params` at `time` (`uniforms`: the frame's converted schema uniforms); the texture, or a ShaderError. */
+  update(grid: WaterGrid, params: Readonly<Params>, time: number, uniforms: readonly FrameUniform[]): WebGLTexture | ShaderError {
     const gl = this.gl;
     if (!gl.getExtension('EXT_color_buffer_float')) {
       return new ShaderError('the water study needs EXT_color_buffer_float (float render targets), which this GPU lacks');
@@ -52,7 +52,7 @@ export class WaterPass {
     gl.disable(gl.DEPTH_TEST);
     gl.disable(gl.BLEND);
     gl.useProgram(program.handle);
-    uploadFrameUniforms(gl, program, frameUniforms(params)); // only when the map is recomputed
+    uploadFrameUniforms(gl, program, uniforms);
     gl.uniform1f(program.location('u_time'), time);
     gl.uniform1f(program.location('u_gridSpacing'), grid.spacing);
     gl.uniform1f(program.location('u_gridHalfSize'), grid.halfSize);

@@ -10,6 +10,7 @@ import { ShaderError } from '../gl/program';
 import { GpuModel } from './gpu-model';
 import type { Program, ProgramCache } from './program-cache';
 import { WaterPass, type WaterGrid } from './water-pass';
+import type { FrameUniform } from './uniforms';
 
 /** The water is a flat sheet: framed from above, a little closer than a model. */
 export const WATER_CAMERA_HOME: Partial<CameraState> = { pitch: 32, distance: 2.6 };
@@ -20,7 +21,7 @@ const HEIGHT_MAP_UNIT = 5;
 /** A scene a nature study draws instead of the loaded model. */
 export interface StudyScene {
   /** Prepares the frame (passes that run before the mesh) and returns what to draw. */
-  prepare(params: Readonly<Params>, time: number): { model: GpuModel; error: ShaderError | null };
+  prepare(params: Readonly<Params>, time: number, uniforms: readonly FrameUniform[]): { model: GpuModel; error: ShaderError | null };
   /** Binds the scene's own inputs of the mesh program. */
   bind(program: Program): void;
   dispose(): void;
@@ -38,14 +39,14 @@ export class WaterScene implements StudyScene {
     this.pass = new WaterPass(gl, programs);
   }
 
-  prepare(params: Readonly<Params>, time: number): { model: GpuModel; error: ShaderError | null } {
+  prepare(params: Readonly<Params>, time: number, uniforms: readonly FrameUniform[]): { model: GpuModel; error: ShaderError | null } {
     const resolution = Number(params.waterResolution);
     if (this.grid?.spec.resolution !== resolution) {
       this.grid?.model.dispose();
       const spec = { resolution, spacing: waterGridSpacing(resolution), halfSize: WATER_HALF_SIZE };
       this.grid = { spec, model: new GpuModel(this.gl, waterGridAsset(resolution), []) };
     }
-    const map = this.pass.update(this.grid.spec, params, time);
+    const map = this.pass.update(this.grid.spec, params, time, uniforms);
     this.heightMap = map instanceof ShaderError ? null : map;
     return { model: this.grid.model, error: map instanceof ShaderError ? map : null };
   }
