@@ -6,6 +6,7 @@ import { createContext, rendererName } from './gl/context';
 import { Renderer, type Frame } from './render/renderer';
 import { WATER_CAMERA_HOME, WaterScene } from './render/water-scene';
 import { Environment } from './render/environment/environment';
+import { Floor } from './render/floor/floor';
 import type { Defines } from './render/program-cache';
 import { GpuModel, decodeImages } from './render/gpu-model';
 import { OrbitCamera } from './scene/camera';
@@ -39,6 +40,8 @@ export interface AppInfo {
   contextLost: boolean;
   /** Milliseconds the environment light's last build took (null: none built). */
   environmentBuildMs: number | null;
+  /** Milliseconds the floor's last contact-shadow bake took (null: none baked). */
+  floorBakeMs: number | null;
   /** Work still under way: a frame scheduled, a model loading, or the validator checking one. Tests wait for false. */
   pending: boolean;
 }
@@ -87,6 +90,8 @@ export class App {
   private water: WaterScene | null = null;
   /** The environment light, created when an environment is first asked for; rebuilt from the parameters after context loss. */
   private environment: Environment | null = null;
+  /** The floor and the model's contact shadow, created when the floor is first shown; baked again after context loss. */
+  private floor: Floor | null = null;
   /** Seconds on the animation clock; advances only while something animates and play is on. */
   time = 0;
   framesDrawn = 0;
@@ -258,7 +263,8 @@ export class App {
     let scene = null;
     if (params.study === 'water') scene = this.water ??= new WaterScene(this.gl, this.renderer.programs);
     const environment = this.environmentFor(params);
-    return { model: this.gpuModel, camera: this.camera, params, time: this.time, scene, environment, transparent: this.options.alpha ?? false, width, height };
+    const floor = params.floor ? (this.floor ??= new Floor(this.gl, this.renderer.programs)) : null;
+    return { model: this.gpuModel, camera: this.camera, params, time: this.time, scene, environment, floor, transparent: this.options.alpha ?? false, width, height };
   }
 
   private environmentFor(params: Readonly<Params>): Environment | null {
@@ -301,6 +307,7 @@ export class App {
       programs: this.renderer.programs.size,
       contextLost: this.lost,
       environmentBuildMs: this.environment?.buildMs ?? null,
+      floorBakeMs: this.floor?.bakeMs ?? null,
       pending: this.scheduled !== 0 || this.busy > 0,
     };
   }
@@ -355,6 +362,7 @@ export class App {
       this.gpuModel = null; // its GL handles died with the context
       this.water = null;
       this.environment = null;
+      this.floor = null;
     };
     const onRestored = (): void => {
       this.lost = false;
@@ -378,6 +386,7 @@ export class App {
     this.gpuModel?.dispose();
     this.water?.dispose();
     this.environment?.dispose();
+    this.floor?.dispose();
     this.renderer.dispose();
   }
 }

@@ -22,6 +22,7 @@ const CONTRACT_METAL: Partial<Params> = {
   ambient: 0.03,
   background: '#0d0d0d',
   environment: 'none', // the contract's lighting is the four point lights and a constant ambient
+  floor: false, // the contract draws the model alone
 };
 
 export function benchPresetParams(preset: BenchPreset): Partial<Params> {

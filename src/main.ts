@@ -158,7 +158,7 @@ async function boot(): Promise<void> {
     });
     monitor = panel.monitor;
     // Frame the model in the part of the canvas the panel leaves free (embeds and controls=0 keep the whole canvas).
-    panelInsets = watchPanelInsets({ panel: panelRoot, canvas, isOpen: () => panel.open, onChange: (right) => app.setViewInsets({ right }) });
+    panelInsets = watchPanelInsets({ panel: panelRoot, canvas, toolbar: toolbarEl, isOpen: () => panel.open, onChange: (insets) => app.setViewInsets(insets) });
     installHideKey([toolbarEl, panelRoot], canvas);
     installDropZone(document.body, document.getElementById('drop-hint')!, (files) => void s.load(files).catch(() => {}));
   } else {

@@ -2,6 +2,7 @@
 // GPU renders into a cube map and prefilters once, lighting the model by image-based light
 // (src/render/environment/, src/shaders/lighting/ibl.glsl). `none` keeps the thesis' own
 // lighting: the four point lights and the constant ambient term. The point lights add on top.
+// The floor and its contact shadow are staging too (src/render/floor/).
 
 import type { ParamDef } from './schema';
 
@@ -34,6 +35,15 @@ export const ENVIRONMENT_PARAMS = [
       { value: 'environment', label: 'Environment (blurred)' },
     ],
     doc: 'What is drawn behind the model: the plain background colour, or the environment itself, blurred so it does not compete with the model.',
+  },
+  {
+    id: 'floor', group: G, label: 'Floor', type: 'boolean', default: true,
+    doc: 'A ground plane under the model that catches a soft contact shadow, so the object stands on something instead of floating in a void. The shadow is baked once per model from a depth pass looking up from the floor (as model-viewer does), then blurred; it costs nothing per frame beyond one quad. The studio look has it on; the thesis presets have it off.',
+  },
+  {
+    id: 'floorShadow', group: G, label: 'Floor shadow', type: 'number', default: 0.7, min: 0, max: 1, step: 0.05,
+    uniform: 'u_floorShadow',
+    doc: 'How dark the contact shadow is right under the model (0 none, 1 black). It fades with the height of the part above the floor.',
   },
 ] as const satisfies readonly ParamDef[];
 

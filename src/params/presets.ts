@@ -3,6 +3,7 @@
 // (?preset=) and the panel's picker.
 
 import { defaults, type Params } from './schema';
+import { THESIS_LIGHTING } from './lighting-looks';
 
 export interface Preset {
   id: string; // stable, used in URLs
@@ -55,9 +56,9 @@ function thresholdSweep(
 /** Our own looks, lit by the studio environment (the default); every other preset is a thesis figure or study. */
 const STUDIO_LOOKS: ReadonlySet<string> = new Set(['default', 'weathered-bronze', 'painted-steel-chipped']);
 
-/** A thesis preset keeps the thesis' own lighting: the four point lights and a constant ambient term. */
+/** A thesis preset keeps the thesis' own lighting (point lights, ambient term, Reinhard, dark void, no floor). */
 function withThesisLighting(preset: Preset): Preset {
-  return STUDIO_LOOKS.has(preset.id) ? preset : { ...preset, params: { environment: 'none', ...preset.params } };
+  return STUDIO_LOOKS.has(preset.id) ? preset : { ...preset, params: { ...THESIS_LIGHTING, ...preset.params } };
 }
 
 const ALL_PRESETS: readonly Preset[] = [

@@ -143,14 +143,14 @@ const RENDERING = [
     doc: 'Cook-Torrance conserves energy and reacts to metallic and roughness; Blinn-Phong is the classic model the thesis compares it with (Figures 11–12).',
   },
   {
-    id: 'toneMapping', group: 'Rendering', label: 'Tone mapping', type: 'enum', default: 'reinhard', define: 'TONEMAP',
+    id: 'toneMapping', group: 'Rendering', label: 'Tone mapping', type: 'enum', default: 'neutral', define: 'TONEMAP',
     options: [
       { value: 'none', label: 'None (clamp)' },
       { value: 'reinhard', label: 'Reinhard' },
       { value: 'aces', label: 'ACES filmic' },
       { value: 'neutral', label: 'Khronos PBR Neutral' },
     ],
-    doc: 'Maps the unbounded light sum into displayable 0–1. Reinhard (c / (1 + c)) is what the thesis uses.',
+    doc: 'Maps the unbounded light sum into displayable 0–1. Khronos PBR Neutral (the default) leaves colours up to 0.76 untouched, so a white albedo reads white and base colours keep their hue; Reinhard (c / (1 + c)) is what the thesis uses (every thesis preset), and it greys a white albedo to about 0.7.',
   },
   {
     id: 'exposure', group: 'Rendering', label: 'Exposure', type: 'number', default: 1, min: 0.05, max: 8, step: 0.05, uniform: 'u_exposure',
@@ -161,8 +161,8 @@ const RENDERING = [
     doc: 'The constant ambient light: ambient = strength · albedo · AO. The thesis uses 0.03.',
   },
   {
-    id: 'background', group: 'Rendering', label: 'Background', type: 'color', default: '#0d0d0d',
-    doc: 'Colour behind the model.',
+    id: 'background', group: 'Rendering', label: 'Background', type: 'color', default: '#45484d',
+    doc: "Colour behind the model: a mid grey backdrop in the studio look, the thesis' near-black (#0d0d0d) in its presets.",
   },
 ] as const satisfies readonly ParamDef[];
 

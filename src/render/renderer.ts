@@ -16,6 +16,7 @@ import { variantKey } from './include';
 import { ALPHA_MODES, ENUM_CONSTANTS } from './enum-defines';
 import type { StudyScene } from './water-scene';
 import type { Environment } from './environment/environment';
+import type { Floor } from './floor/floor';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
@@ -44,6 +45,8 @@ export interface Frame {
   scene: StudyScene | null;
   /** The environment light (image-based light, background), or null under environment=none. */
   environment: Environment | null;
+  /** The floor with the model's contact shadow, or null when it is off (or a study's scene is drawn). */
+  floor: Floor | null;
   /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
   transparent: boolean;
   width: number;
@@ -145,6 +148,8 @@ export class Renderer {
     const gl = this.gl;
     const { params, camera, width, height } = frame;
     const lighting = frame.environment?.prepare(params); // before the clear: it draws into its own targets
+    const floor = frame.floor && frame.model && !frame.scene ? frame.floor : null;
+    const floorError = floor?.prepare(frame.model!) ?? null; // bakes into its own targets too
     const environment = lighting?.ready ? frame.environment : null;
     gl.viewport(0, 0, width, height);
     const bg = hexToSrgb(str(params, 'background'));
@@ -156,7 +161,7 @@ export class Renderer {
     const prepared = frame.scene?.prepare(params, frame.time, uniforms);
     const model = prepared ? prepared.model : frame.model;
     const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms);
-    inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? null;
+    inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? floorError?.message ?? null;
     const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
     if (!model) return stats;
 
@@ -187,6 +192,9 @@ export class Renderer {
 
     gl.disable(gl.BLEND);
     for (const prim of opaque) this.draw(prim, inputs, stats);
+    // The floor after the opaque model (depth-tested against it) and before glass, which it shows through.
+    const floorDrawError = floor?.draw(params, this.viewProjection);
+    if (floorDrawError) inputs.shaderError = floorDrawError.message;
     if (blended.length) {
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA); // the shader writes premultiplied colour

@@ -65,6 +65,17 @@ export const NO_INSETS: Readonly<ViewInsets> = Object.freeze({ left: 0, right: 0
 /** Insets beyond this leave too little to frame in; they are clamped. */
 export const MAX_INSET = 0.45;
 
+/**
+ * How much to shrink the picture so what fits the full viewport's height (the framing's circle
+ * of view) also fits the free part: the free part's shorter side over the viewport's height,
+ * never more than 1. A wide desktop with a side panel keeps 1; a narrow one zooms out.
+ */
+export function freeAreaScale(aspect: number, insets: Readonly<ViewInsets>): number {
+  const freeWidth = aspect * (1 - insets.left - insets.right); // in units of the viewport height
+  const freeHeight = 1 - insets.top - insets.bottom;
+  return Math.min(1, Math.max(0.1, Math.min(freeWidth, freeHeight)));
+}
+
 /** Wraps an angle in degrees to (-180, 180]. */
 export function wrapDegrees(deg: number): number {
   const r = 180 - ((((180 - deg) % 360) + 360) % 360);
@@ -197,10 +208,11 @@ export class OrbitCamera {
     const { left, right, top, bottom } = this.insets;
     const sx = left - right;
     const sy = bottom - top;
-    // x_clip += sx · w_clip (likewise y): the row of w added to the rows of x and y.
+    const k = freeAreaScale(a, this.insets);
+    // x_clip = k·x_clip + sx·w_clip (likewise y): scaled, then the row of w added to the rows of x and y.
     for (let col = 0; col < 4; col++) {
-      out[col * 4] += sx * out[col * 4 + 3];
-      out[col * 4 + 1] += sy * out[col * 4 + 3];
+      out[col * 4] = k * out[col * 4] + sx * out[col * 4 + 3];
+      out[col * 4 + 1] = k * out[col * 4 + 1] + sy * out[col * 4 + 3];
     }
     return out;
   }

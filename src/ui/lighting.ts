@@ -5,11 +5,12 @@
 // and shows no button.
 
 import type { ParamDef, EnumParam } from '../params/schema';
+import { STUDIO_LIGHTING as STUDIO_LOOK, THESIS_LIGHTING as THESIS_LOOK } from '../params/lighting-looks';
 
 export const ENVIRONMENT_ID = 'environment';
 /** The environment options the switch flips between. */
-export const THESIS_LIGHTING = 'none';
-export const STUDIO_LIGHTING = 'studio';
+export const THESIS_LIGHTING_VALUE = 'none';
+export const STUDIO_LIGHTING_VALUE = 'studio';
 
 export interface LightingView {
   /** Which lighting is in use ("Thesis lighting", "Studio lighting"). */
@@ -25,21 +26,21 @@ export function environmentParam(schema: readonly ParamDef[]): EnumParam | null 
   const def = schema.find((p) => p.id === ENVIRONMENT_ID);
   if (!def || def.type !== 'enum') return null;
   const values = def.options.map((o) => o.value);
-  return values.includes(THESIS_LIGHTING) && values.includes(STUDIO_LIGHTING) ? def : null;
+  return values.includes(THESIS_LIGHTING_VALUE) && values.includes(STUDIO_LIGHTING_VALUE) ? def : null;
 }
 
 /** What the indicator shows for the environment value `value` (unknown or absent: the thesis lighting). */
 export function lightingView(def: EnumParam | null, value: unknown): LightingView {
   const option = def?.options.find((o) => o.value === value);
-  if (!def || !option || option.value === THESIS_LIGHTING) {
+  if (!def || !option || option.value === THESIS_LIGHTING_VALUE) {
     return {
       name: 'Thesis lighting',
       detail: ': four point lights',
-      switch: def ? { label: 'Use studio lighting', to: STUDIO_LIGHTING } : null,
+      switch: def ? { label: 'Use studio lighting', to: STUDIO_LIGHTING_VALUE } : null,
     };
   }
   const name = /lighting$/i.test(option.label) ? option.label : `${option.label} lighting`;
-  return { name, detail: ' and the point lights', switch: { label: 'Use thesis lighting', to: THESIS_LIGHTING } };
+  return { name, detail: ' and the point lights', switch: { label: 'Use thesis lighting', to: THESIS_LIGHTING_VALUE } };
 }
 
 export interface LightingElements {
@@ -66,7 +67,8 @@ export class LightingIndicator {
     this.def = environmentParam(schema);
     els.button.addEventListener('click', () => {
       const to = lightingView(this.def, this.value()).switch?.to;
-      if (to) store.setFromInput({ [ENVIRONMENT_ID]: to });
+      // The whole look flips, not only the environment: tone mapping, backdrop and floor go with it.
+      if (to) store.setFromInput({ ...(to === STUDIO_LIGHTING_VALUE ? STUDIO_LOOK : THESIS_LOOK), [ENVIRONMENT_ID]: to });
     });
     this.unsubscribe = store.subscribe((changed) => {
       if (changed.has(ENVIRONMENT_ID)) this.show();

@@ -1,6 +1,6 @@
 // How much of the canvas the control panel covers, told to the app so it frames the model in the
 // rest (app.setViewInsets). On a desktop the panel is a column on the right: the covered width is
-// from its left edge to the canvas' right edge. Collapsed to its title, hidden (key H), or laid
+// from its left edge to the canvas' right edge, and the toolbar above covers the top. Collapsed to its title, hidden (key H), or laid
 // out as a bottom sheet (phones), it covers nothing worth framing around.
 
 export interface Rect {
@@ -23,12 +23,24 @@ export function coveredRight(panel: Rect | null, canvas: Rect): number {
   return Math.max(0, canvas.right - panel.left);
 }
 
+/**
+ * CSS pixels of `canvas` covered at the top by a toolbar at `toolbar`, counted only beside a side
+ * panel (a desktop layout): on a phone the toolbar and the bottom sheet leave the framing alone.
+ */
+export function coveredTop(toolbar: Rect | null, canvas: Rect, right: number): number {
+  if (!toolbar || right <= 0 || toolbar.width <= 0 || toolbar.height <= 0) return 0;
+  if (toolbar.top > canvas.top + canvas.height / 2) return 0;
+  return Math.max(0, Math.min(canvas.height / 2, toolbar.bottom - canvas.top));
+}
+
 export interface PanelInsetsOptions {
   panel: HTMLElement;
   canvas: HTMLElement;
+  /** The toolbar over the canvas' top, if any. */
+  toolbar?: HTMLElement;
   /** Whether the panel shows its controls (not collapsed to its title bar). */
   isOpen: () => boolean;
-  onChange: (right: number) => void;
+  onChange: (insets: { right: number; top: number }) => void;
 }
 
 /**
@@ -36,17 +48,21 @@ export interface PanelInsetsOptions {
  * window resizes); the caller also calls update() after an open/close, which changes no width.
  */
 export function watchPanelInsets(options: PanelInsetsOptions): { update(): void; dispose(): void } {
-  const { panel, canvas, isOpen, onChange } = options;
-  let last = -1;
+  const { panel, canvas, toolbar, isOpen, onChange } = options;
+  let last = '';
   const update = (): void => {
     const shown = !panel.hidden && isOpen();
-    const right = Math.round(coveredRight(shown ? panel.getBoundingClientRect() : null, canvas.getBoundingClientRect()));
-    if (right === last) return;
-    last = right;
-    onChange(right);
+    const box = canvas.getBoundingClientRect();
+    const right = Math.round(coveredRight(shown ? panel.getBoundingClientRect() : null, box));
+    const top = Math.round(coveredTop(toolbar && !toolbar.hidden ? toolbar.getBoundingClientRect() : null, box, right));
+    const key = `${right},${top}`;
+    if (key === last) return;
+    last = key;
+    onChange({ right, top });
   };
   const ro = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(update);
   ro?.observe(panel);
+  if (toolbar) ro?.observe(toolbar);
   ro?.observe(canvas);
   window.addEventListener('resize', update);
   update();

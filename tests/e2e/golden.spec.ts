@@ -9,7 +9,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { PRESET_BY_ID, PRESETS } from '../../src/params/presets';
-import { boot, coverage, diffFraction, expectGolden, objectDiff, readGolden, screenshotPng, withinGoldenTolerance } from './util';
+import { boot, bootAsIs, coverage, diffFraction, expectGolden, objectDiff, readGolden, screenshotPng, withinGoldenTolerance } from './util';
 
 /** Presets that differ by one step of one parameter: each must fail the other's golden. */
 const NEIGHBOURS: readonly (readonly [string, string])[] = [
@@ -42,12 +42,12 @@ test.afterAll(async () => {
 });
 
 test('golden: default scene', async () => {
-  await boot(page);
+  await bootAsIs(page); // the product's own default look: studio backdrop, floor, PBR Neutral
   await expectGolden(await screenshotPng(page), 'default-scene');
 });
 
 test('golden: Phong vs PBR (thesis Figures 11–12), and they differ', async () => {
-  await boot(page, 'model=robot&environment=none'); // the thesis' lighting, as in its figures
+  await boot(page, 'model=robot&environment=none&toneMapping=reinhard'); // the thesis' lighting, as in its figures
   await page.evaluate(() => window.patina.set({ materialOverride: true, shading: 'pbr' }));
   const pbr = await screenshotPng(page);
   await page.evaluate(() => window.patina.set({ shading: 'phong' }));

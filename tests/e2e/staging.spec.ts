@@ -1,4 +1,4 @@
-// Staging: the model is framed in the part of the canvas the panel leaves free (a lens shift in
+// Staging: the model is framed in the part of the canvas the panel and toolbar leave free (a lens shift in
 // the projection, not a smaller canvas), the toolbar's model label follows what is on screen, and
 // the lighting indicator.
 import { expect, test, type Page } from '@playwright/test';
@@ -38,6 +38,15 @@ async function freeCentreX(page: Page): Promise<number> {
   });
 }
 
+/** Centre of the canvas part below the toolbar (beside the panel it covers the top too), in CSS pixels. */
+async function freeCentreY(page: Page): Promise<number> {
+  return page.evaluate(() => {
+    const canvas = document.getElementById('view')!.getBoundingClientRect();
+    const toolbar = document.getElementById('toolbar')!.getBoundingClientRect();
+    return (toolbar.bottom + canvas.bottom) / 2;
+  });
+}
+
 test.describe('framing on a desktop', () => {
   test.use({ viewport: DESKTOP });
 
@@ -49,12 +58,15 @@ test.describe('framing on a desktop', () => {
     const open = await settledCentre(page);
     // The canvas still fills the page: screenshots keep their size, only the projection moved.
     expect([open.width, open.height]).toEqual([DESKTOP.width, DESKTOP.height]);
-    expect(Math.abs(open.y - DESKTOP.height / 2)).toBeLessThanOrEqual(2);
+    const freeY = await freeCentreY(page);
+    expect(freeY, 'the toolbar covers the top').toBeGreaterThan(DESKTOP.height / 2 + 10);
+    expect(Math.abs(open.y - freeY), 'centred below the toolbar too').toBeLessThanOrEqual(2);
 
     await page.locator('#view').focus();
     await page.keyboard.press('h');
     await expect(page.locator('#panel')).toBeHidden();
     await expect.poll(async () => Math.abs((await settledCentre(page)).x - DESKTOP.width / 2)).toBeLessThanOrEqual(2);
+    expect(Math.abs((await settledCentre(page)).y - DESKTOP.height / 2), 'no toolbar: the canvas centre').toBeLessThanOrEqual(2);
     await page.keyboard.press('h');
     await expect(page.locator('#panel')).toBeVisible();
     await expect.poll(async () => Math.abs((await settledCentre(page)).x - free)).toBeLessThanOrEqual(2);

@@ -4,7 +4,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { PARAMS, defaults } from '../../src/params/schema';
 import { PRESETS, presetParams } from '../../src/params/presets';
-import { boot, collectErrors, diffFraction, screenshotPng } from './util';
+import { boot, bootAsIs, collectErrors, diffFraction, screenshotPng } from './util';
 
 test.use({ viewport: { width: 900, height: 640 } });
 
@@ -28,7 +28,7 @@ const enumParam = PARAMS.find((p) => p.type === 'enum')!;
 
 test('a change through the real UI updates the URL, and reopening it reproduces parameters and picture', async ({ page }) => {
   const errors = collectErrors(page);
-  await boot(page);
+  await bootAsIs(page);
   expect(new URL(page.url()).search).toBe('');
   if (numberInFirst.type !== 'number' || enumParam.type !== 'enum') throw new Error('schema');
 
@@ -94,7 +94,7 @@ test('?preset=NAME applies the preset and explicit parameters override it', asyn
 });
 
 test('bad URL parameters are ignored with a visible warning', async ({ page }) => {
-  await boot(page, `${numberInFirst.id}=lots&preset=no-such-preset&cam=1,2`);
+  await bootAsIs(page, `${numberInFirst.id}=lots&preset=no-such-preset&cam=1,2`);
   expect(await page.evaluate(() => window.patina.get())).toEqual(defaults());
   await expect(page.locator('.message.warning')).toHaveCount(3);
   await expect(page.locator('.message.warning').filter({ hasText: numberInFirst.id })).toHaveCount(1);

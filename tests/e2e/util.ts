@@ -19,8 +19,23 @@ export function collectErrors(page: Page): string[] {
   return errors;
 }
 
-/** Opens the app with a query string and waits for window.patina.ready. */
+/**
+ * What a measuring test sees behind the model unless its query says otherwise: the thesis' dark
+ * background and no floor, so "object pixel" means "differs from BACKGROUND". The studio look's
+ * own backdrop and floor are tested where they are the subject (floor.spec.ts, the goldens).
+ */
+const TEST_BACKDROP: readonly string[] = ['background=0d0d0d', 'floor=0'];
+
+/** Opens the app with a query string (TEST_BACKDROP added for keys it leaves out) and waits for window.patina.ready. */
 export async function boot(page: Page, query = ''): Promise<void> {
+  const given = new URLSearchParams(query);
+  // `bg` (the embed's alias) names the background too.
+  const extra = TEST_BACKDROP.filter((kv) => !given.has(kv.split('=')[0]) && !(kv.startsWith('background=') && given.has('bg')));
+  await bootAsIs(page, [query, ...extra].filter(Boolean).join('&'));
+}
+
+/** Opens the app with exactly `query` (the product's own defaults, backdrop and floor included). */
+export async function bootAsIs(page: Page, query = ''): Promise<void> {
   await page.goto(`./${query ? `?${query}` : ''}`);
   await page.waitForFunction(() => !!window.patina, undefined, { timeout: 60_000 });
   await page.evaluate(() => window.patina.ready);
@@ -42,7 +57,7 @@ export async function screenshotPng(page: Page, scale = 1): Promise<PNG> {
   return PNG.sync.read(Buffer.from(b64, 'base64'));
 }
 
-/** The cleared background of every test scene (the default background colour, #0d0d0d). */
+/** The cleared background of every test scene (the thesis' background colour #0d0d0d, see TEST_BACKDROP). */
 export const BACKGROUND: readonly [number, number, number] = [13, 13, 13];
 
 /** True where pixel `i` (byte offset) differs from `bg` by more than 2 in some channel: the object. */

@@ -223,6 +223,11 @@ ReliefLayer reliefLayer() {
   return ReliefLayer(u_reliefColor, u_reliefAmount, u_reliefSharpness, u_reliefRoughness, u_reliefMetallic);
 }
 
+// Each layer's placement mask (masks/placement.glsl): 1 everywhere until a layer picks one.
+LayerMasks layerMasks(NoiseField field) {
+  return everywhere();
+}
+
 NatureStudy natureStudy() {
   return NatureStudy(u_skyColor, u_cloudColor, u_cloudCover, u_cloudSoftness, u_sunColorA, u_sunColorB, u_sunIntensity,
                      u_limbDarkening, u_marbleColorA, u_marbleColorB, u_marbleSharpness, u_waterColor);
@@ -263,14 +268,15 @@ void main() {
   np.seed = u_noiseSeed; // a lattice shift inside the hash (noise/field.glsl), not an offset of p
   NoiseField field = sampleNoiseField(p, np, footprint);
 
-  applyMaterialLayers(s, field, materialLayers());
+  LayerMasks masks = layerMasks(field);
+  applyMaterialLayers(s, field, materialLayers(), masks);
   float threshold = bumpThreshold(u_bumpThreshold);
   vec4 heightSource = fieldFractal(field, BUMP_FRACTAL);
   vec4 height = bumpHeight(heightSource, threshold);
 #ifdef BUMP_LAYER
-  s.N = bumpedNormal(s.N, v_worldPosition, p, height, np, footprint, threshold, u_bumpStrength);
+  s.N = normalize(mix(s.N, bumpedNormal(s.N, v_worldPosition, p, height, np, footprint, threshold, u_bumpStrength), masks.bump));
 #endif
-  float relief = applyRelief(s, heightSource.x, threshold, reliefLayer());
+  float relief = applyRelief(s, heightSource.x, threshold, reliefLayer(), masks.relief);
 
   // ---- Nature studies (thesis chapter 1) and pipeline-stage views --------------------------
 #if STUDY == STUDY_CLOUDS || STUDY == STUDY_SUN

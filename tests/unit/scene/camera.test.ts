@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { mat4, vec3, vec4 } from 'gl-matrix';
-import { DEFAULT_CAMERA, FAR, MAX_INSET, NEAR, OrbitCamera, wrapDegrees } from '../../../src/scene/camera';
+import { DEFAULT_CAMERA, FAR, freeAreaScale, MAX_INSET, NEAR, OrbitCamera, wrapDegrees } from '../../../src/scene/camera';
 
 const close = (a: ArrayLike<number>, b: ArrayLike<number>, eps = 1e-6): void => {
   expect(a.length).toBe(b.length);
@@ -215,5 +215,23 @@ describe('OrbitCamera view insets (off-centre projection)', () => {
     expect(cam.equals(DEFAULT_CAMERA)).toBe(true);
     cam.reset();
     expect(cam.insets.right).toBe(MAX_INSET);
+  });
+
+  it('zooms out when the free part is shorter than the viewport: what filled the height fits the free part', () => {
+    const w = 960, h = 600;
+    const insets = { left: 0, right: 0.32, top: 0.18, bottom: 0 };
+    expect(freeAreaScale(w / h, insets)).toBeCloseTo(0.82, 6); // the free height is the shorter side
+    expect(freeAreaScale(1280 / 720, { left: 0, right: 0.24, top: 0.1, bottom: 0 })).toBeCloseTo(0.9, 6);
+    expect(freeAreaScale(1100 / 640, { left: 0, right: 0.28, top: 0, bottom: 0 })).toBe(1); // a wide desktop keeps its framing
+    const centred = new OrbitCamera({ yaw: 10, pitch: 15 });
+    const framed = new OrbitCamera({ yaw: 10, pitch: 15 });
+    framed.setInsets(insets);
+    const c = toPixels(framed, framed.state.target, w, h);
+    for (const p of [[0.6, 0, 0], [0, 0.7, 0], [-0.3, 0.2, 0.5]] as [number, number, number][]) {
+      const a = toPixels(centred, p, w, h), a0 = toPixels(centred, centred.state.target, w, h);
+      const b = toPixels(framed, p, w, h);
+      expect(b[0] - c[0], `${p}`).toBeCloseTo(0.82 * (a[0] - a0[0]), 3);
+      expect(b[1] - c[1], `${p}`).toBeCloseTo(0.82 * (a[1] - a0[1]), 3);
+    }
   });
 });

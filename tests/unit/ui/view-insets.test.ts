@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { coveredRight, type Rect } from '../../../src/ui/view-insets';
+import { coveredRight, coveredTop, type Rect } from '../../../src/ui/view-insets';
 
 const rect = (left: number, top: number, width: number, height: number): Rect => ({ left, top, width, height, right: left + width, bottom: top + height });
 
@@ -19,5 +19,17 @@ describe('coveredRight', () => {
   it('a panel outside the canvas covers nothing', () => {
     expect(coveredRight(rect(792, 700, 300, 100), canvas)).toBe(0);
     expect(coveredRight(rect(1200, 8, 300, 600), canvas)).toBe(0);
+  });
+});
+
+describe('coveredTop', () => {
+  const canvas = rect(0, 0, 960, 600);
+  it('counts the toolbar beside a side panel, not on a phone layout', () => {
+    expect(coveredTop(rect(8, 8, 628, 100), canvas, 308)).toBe(108);
+    expect(coveredTop(rect(8, 8, 628, 100), canvas, 0)).toBe(0);
+    expect(coveredTop(null, canvas, 308)).toBe(0);
+  });
+  it('never more than half the canvas', () => {
+    expect(coveredTop(rect(0, 0, 900, 500), canvas, 300)).toBe(300);
   });
 });
