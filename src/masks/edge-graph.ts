@@ -1,0 +1,132 @@
+/**
+ * The undirected edges of a welded triangle list, built with CSR buckets keyed on each edge's lower vertex (a sort-based
+ * build measured 1.7 s per million triangles against about 0.2 s for this; masks-ibl.md section A).
+ * Edge i of a triangle is the one opposite its corner i, from corner (i+1)%3 to corner (i+2)%3 ("half-edge" 3t+i).
+ */
+export interface EdgeGraph {
+  edgeCount: number;
+  /** the two welded vertices of each edge (a < b) */
+  edgeA: Uint32Array;
+  edgeB: Uint32Array;
+  /** how many non-degenerate triangles share each edge (1 boundary, 2 manifold, more non-manifold) */
+  faceCount: Uint32Array;
+  /** the first two half-edges (3t+i) on each edge, -1 if absent */
+  half0: Int32Array;
+  half1: Int32Array;
+  /** edge of every half-edge 3t+i, or -1 for degenerate triangles (two corners welded together) */
+  edgeOfHalf: Int32Array;
+  /** vertex adjacency over the edges: neighbours of v are adjVertex[adjStart[v] .. adjStart[v+1]) along adjEdge[...] */
+  adjStart: Uint32Array;
+  adjVertex: Uint32Array;
+  adjEdge: Uint32Array;
+}
+
+export function isDegenerate(tri: Uint32Array, t: number): boolean {
+  const a = tri[t * 3];
+  const b = tri[t * 3 + 1];
+  const c = tri[t * 3 + 2];
+  return a === b || b === c || a === c;
+}
+
+export function buildEdgeGraph(tri: Uint32Array, vertexCount: number): EdgeGraph {
+  const triangleCount = tri.length / 3;
+  const halfCount = triangleCount * 3;
+  const bucketStart = new Uint32Array(vertexCount + 1);
+  for (let t = 0; t < triangleCount; t++) {
+    if (isDegenerate(tri, t)) continue;
+    for (let i = 0; i < 3; i++) {
+      const a = tri[t * 3 + ((i + 1) % 3)];
+      const b = tri[t * 3 + ((i + 2) % 3)];
+      bucketStart[(a < b ? a : b) + 1]++;
+    }
+  }
+  for (let v = 0; v < vertexCount; v++) bucketStart[v + 1] += bucketStart[v];
+  const fill = bucketStart.slice(0, vertexCount);
+  const bucketHigh = new Uint32Array(bucketStart[vertexCount]);
+  const bucketHalf = new Uint32Array(bucketStart[vertexCount]);
+  for (let t = 0; t < triangleCount; t++) {
+    if (isDegenerate(tri, t)) continue;
+    for (let i = 0; i < 3; i++) {
+      const a = tri[t * 3 + ((i + 1) % 3)];
+      const b = tri[t * 3 + ((i + 2) % 3)];
+      const lo = a < b ? a : b;
+      const at = fill[lo]++;
+      bucketHigh[at] = a < b ? b : a;
+      bucketHalf[at] = t * 3 + i;
+    }
+  }
+
+  // Within a bucket, the half-edges with the same upper vertex are one edge; `seenIn[hi] === lo + 1` marks "already has
+  // an edge in this bucket", so each bucket is one linear pass even around a high-valence fan.
+  const maxEdges = bucketStart[vertexCount];
+  const edgeA = new Uint32Array(maxEdges);
+  const edgeB = new Uint32Array(maxEdges);
+  const faceCount = new Uint32Array(maxEdges);
+  const half0 = new Int32Array(maxEdges).fill(-1);
+  const half1 = new Int32Array(maxEdges).fill(-1);
+  const edgeOfHalf = new Int32Array(halfCount).fill(-1);
+  const seenIn = new Uint32Array(vertexCount);
+  const edgeOfHigh = new Uint32Array(vertexCount);
+  let edgeCount = 0;
+  for (let lo = 0; lo < vertexCount; lo++) {
+    for (let j = bucketStart[lo]; j < bucketStart[lo + 1]; j++) {
+      const hi = bucketHigh[j];
+      const half = bucketHalf[j];
+      let e: number;
+      if (seenIn[hi] === lo + 1) {
+        e = edgeOfHigh[hi];
+      } else {
+        e = edgeCount++;
+        seenIn[hi] = lo + 1;
+        edgeOfHigh[hi] = e;
+        edgeA[e] = lo;
+        edgeB[e] = hi;
+      }
+      const k = faceCount[e]++;
+      if (k === 0) half0[e] = half;
+      else if (k === 1) half1[e] = half;
+      edgeOfHalf[half] = e;
+    }
+  }
+
+  const adjStart = new Uint32Array(vertexCount + 1);
+  for (let e = 0; e < edgeCount; e++) {
+    adjStart[edgeA[e] + 1]++;
+    adjStart[edgeB[e] + 1]++;
+  }
+  for (let v = 0; v < vertexCount; v++) adjStart[v + 1] += adjStart[v];
+  const adjFill = adjStart.slice(0, vertexCount);
+  const adjVertex = new Uint32Array(edgeCount * 2);
+  const adjEdge = new Uint32Array(edgeCount * 2);
+  for (let e = 0; e < edgeCount; e++) {
+    const a = edgeA[e];
+    const b = edgeB[e];
+    adjVertex[adjFill[a]] = b;
+    adjEdge[adjFill[a]++] = e;
+    adjVertex[adjFill[b]] = a;
+    adjEdge[adjFill[b]++] = e;
+  }
+  return {
+    edgeCount,
+    edgeA: edgeA.slice(0, edgeCount),
+    edgeB: edgeB.slice(0, edgeCount),
+    faceCount: faceCount.slice(0, edgeCount),
+    half0: half0.slice(0, edgeCount),
+    half1: half1.slice(0, edgeCount),
+    edgeOfHalf,
+    adjStart,
+    adjVertex,
+    adjEdge,
+  };
+}
+
+/** length of every edge, in model units */
+export function edgeLengths(graph: EdgeGraph, positions: Float64Array): Float64Array {
+  const lengths = new Float64Array(graph.edgeCount);
+  for (let e = 0; e < graph.edgeCount; e++) {
+    const a = graph.edgeA[e] * 3;
+    const b = graph.edgeB[e] * 3;
+    lengths[e] = Math.hypot(positions[b] - positions[a], positions[b + 1] - positions[a + 1], positions[b + 2] - positions[a + 2]);
+  }
+  return lengths;
+}
