@@ -1,15 +1,39 @@
 import { EDGE_CONCAVE, EDGE_CONVEX, type EdgeClasses, type FaceGeometry } from './dihedral';
 import { isDegenerate, type EdgeGraph } from './edge-graph';
 
-/** a third of the area of the (non-degenerate) triangles around each welded vertex */
-export function vertexAreas(tri: Uint32Array, vertexCount: number, faces: FaceGeometry): Float64Array {
+/**
+ * Mixed Voronoi area around each welded vertex (Meyer, Desbrun, Schröder & Barr 2003, "Discrete differential-geometry
+ * operators for triangulated 2-manifolds", fig. 4): the Voronoi share of each non-obtuse triangle, and A/2 or A/4 of an
+ * obtuse one. A third of the area instead put an icosphere's valence-5 vertices 14 % off its curvature.
+ */
+export function vertexAreas(tri: Uint32Array, positions: Float64Array, vertexCount: number, faces: FaceGeometry): Float64Array {
   const area = new Float64Array(vertexCount);
+  const corner = [0, 0, 0];
+  const dot = [0, 0, 0];
+  const len2 = [0, 0, 0]; // squared length of the edge opposite each corner
   for (let t = 0; t < faces.areas.length; t++) {
-    if (isDegenerate(tri, t)) continue;
-    const third = faces.areas[t] / 3;
-    area[tri[t * 3]] += third;
-    area[tri[t * 3 + 1]] += third;
-    area[tri[t * 3 + 2]] += third;
+    const a = faces.areas[t];
+    if (isDegenerate(tri, t) || !(a > 0)) continue;
+    for (let i = 0; i < 3; i++) corner[i] = tri[t * 3 + i] * 3;
+    for (let i = 0; i < 3; i++) {
+      const p = corner[i], q = corner[(i + 1) % 3], r = corner[(i + 2) % 3];
+      const ux = positions[q] - positions[p], uy = positions[q + 1] - positions[p + 1], uz = positions[q + 2] - positions[p + 2];
+      const vx = positions[r] - positions[p], vy = positions[r + 1] - positions[p + 1], vz = positions[r + 2] - positions[p + 2];
+      dot[i] = ux * vx + uy * vy + uz * vz;
+      const wx = vx - ux, wy = vy - uy, wz = vz - uz;
+      len2[i] = wx * wx + wy * wy + wz * wz;
+    }
+    const obtuse = dot[0] < 0 ? 0 : dot[1] < 0 ? 1 : dot[2] < 0 ? 2 : -1;
+    for (let i = 0; i < 3; i++) {
+      const v = tri[t * 3 + i];
+      if (obtuse >= 0) {
+        area[v] += obtuse === i ? a / 2 : a / 4;
+      } else {
+        // corner i's Voronoi part: (|e_ij|² cot∠k + |e_ik|² cot∠j) / 8, with cot∠x = dot_x / (2A)
+        const j = (i + 1) % 3, k = (i + 2) % 3;
+        area[v] += (len2[k] * dot[k] + len2[j] * dot[j]) / (16 * a);
+      }
+    }
   }
   return area;
 }
@@ -20,7 +44,7 @@ function isFeature(edgeClass: number): boolean {
 
 /**
  * Discrete mean curvature per vertex from the dihedral angles of its non-feature edges:
- * H_v = Σ_e β_e·|e| / (4·A_v) (the integral of H over an edge's hinge is β|e|/2, half of it to each end; Polthier 2002,
+ * H_v = Σ_e β_e·|e| / (4·A_v), A_v the mixed area (the integral of H over an edge's hinge is β|e|/2, half of it to each end; Polthier 2002,
  * "Polyhedral surfaces of constant mean curvature"; measured within 0.1 % of a torus' analytic H in masks-ibl.md).
  * Feature edges are left out: their bend is a crease, carried by the feature-edge distances instead.
  */

@@ -129,7 +129,7 @@ export function analyseMesh(input: MaskInput, options: MaskOptions = {}, onProgr
   const classes = classifyEdges(tri, weld.positions, graph, faces, featureAngle);
   stage('dihedral');
 
-  const area = vertexAreas(tri, weld.count, faces);
+  const area = vertexAreas(tri, weld.positions, weld.count, faces);
   const rawH = meanCurvature(graph, classes, lengths, area);
   const smoothH = smoothOverEdges(rawH, area, graph, classes, smoothingFor(smoothRadius * R, lengths));
   stage('curvature');
