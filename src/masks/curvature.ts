@@ -1,5 +1,5 @@
 import { EDGE_CONCAVE, EDGE_CONVEX, type EdgeClasses, type FaceGeometry } from './dihedral';
-import { isDegenerate, type EdgeGraph } from './edge-graph';
+import type { EdgeGraph } from './edge-graph';
 
 /**
  * Mixed Voronoi area around each welded vertex (Meyer, Desbrun, Schröder & Barr 2003, "Discrete differential-geometry
@@ -8,32 +8,31 @@ import { isDegenerate, type EdgeGraph } from './edge-graph';
  */
 export function vertexAreas(tri: Uint32Array, positions: Float64Array, vertexCount: number, faces: FaceGeometry): Float64Array {
   const area = new Float64Array(vertexCount);
-  const corner = [0, 0, 0];
-  const dot = [0, 0, 0];
-  const len2 = [0, 0, 0]; // squared length of the edge opposite each corner
   for (let t = 0; t < faces.areas.length; t++) {
     const a = faces.areas[t];
-    if (isDegenerate(tri, t) || !(a > 0)) continue;
-    for (let i = 0; i < 3; i++) corner[i] = tri[t * 3 + i] * 3;
-    for (let i = 0; i < 3; i++) {
-      const p = corner[i], q = corner[(i + 1) % 3], r = corner[(i + 2) % 3];
-      const ux = positions[q] - positions[p], uy = positions[q + 1] - positions[p + 1], uz = positions[q + 2] - positions[p + 2];
-      const vx = positions[r] - positions[p], vy = positions[r + 1] - positions[p + 1], vz = positions[r + 2] - positions[p + 2];
-      dot[i] = ux * vx + uy * vy + uz * vz;
-      const wx = vx - ux, wy = vy - uy, wz = vz - uz;
-      len2[i] = wx * wx + wy * wy + wz * wz;
+    const i0 = tri[t * 3], i1 = tri[t * 3 + 1], i2 = tri[t * 3 + 2];
+    if (i0 === i1 || i1 === i2 || i0 === i2 || !(a > 0)) continue;
+    const p0 = i0 * 3, p1 = i1 * 3, p2 = i2 * 3;
+    // edge vectors e0 = p2 − p1 (opposite corner 0), e1 = p0 − p2, e2 = p1 − p0
+    const e0x = positions[p2] - positions[p1], e0y = positions[p2 + 1] - positions[p1 + 1], e0z = positions[p2 + 2] - positions[p1 + 2];
+    const e1x = positions[p0] - positions[p2], e1y = positions[p0 + 1] - positions[p2 + 1], e1z = positions[p0 + 2] - positions[p2 + 2];
+    const e2x = positions[p1] - positions[p0], e2y = positions[p1 + 1] - positions[p0 + 1], e2z = positions[p1 + 2] - positions[p0 + 2];
+    // dot of the two edges leaving each corner (cos of its angle times their lengths)
+    const d0 = -(e2x * e1x + e2y * e1y + e2z * e1z);
+    const d1 = -(e0x * e2x + e0y * e2y + e0z * e2z);
+    const d2 = -(e1x * e0x + e1y * e0y + e1z * e0z);
+    if (d0 < 0 || d1 < 0 || d2 < 0) {
+      area[i0] += d0 < 0 ? a / 2 : a / 4;
+      area[i1] += d1 < 0 ? a / 2 : a / 4;
+      area[i2] += d2 < 0 ? a / 2 : a / 4;
+      continue;
     }
-    const obtuse = dot[0] < 0 ? 0 : dot[1] < 0 ? 1 : dot[2] < 0 ? 2 : -1;
-    for (let i = 0; i < 3; i++) {
-      const v = tri[t * 3 + i];
-      if (obtuse >= 0) {
-        area[v] += obtuse === i ? a / 2 : a / 4;
-      } else {
-        // corner i's Voronoi part: (|e_ij|² cot∠k + |e_ik|² cot∠j) / 8, with cot∠x = dot_x / (2A)
-        const j = (i + 1) % 3, k = (i + 2) % 3;
-        area[v] += (len2[k] * dot[k] + len2[j] * dot[j]) / (16 * a);
-      }
-    }
+    // Voronoi part of corner i: (|e_j|² cot∠j + |e_k|² cot∠k) / 8 with cot∠x = d_x / (2A)
+    const l0 = e0x * e0x + e0y * e0y + e0z * e0z, l1 = e1x * e1x + e1y * e1y + e1z * e1z, l2 = e2x * e2x + e2y * e2y + e2z * e2z;
+    const k = 1 / (16 * a);
+    area[i0] += (l1 * d1 + l2 * d2) * k;
+    area[i1] += (l2 * d2 + l0 * d0) * k;
+    area[i2] += (l0 * d0 + l1 * d1) * k;
   }
   return area;
 }

@@ -27,7 +27,7 @@ export function faceGeometry(tri: Uint32Array, positions: Float64Array): FaceGeo
     const ux = positions[b] - positions[a], uy = positions[b + 1] - positions[a + 1], uz = positions[b + 2] - positions[a + 2];
     const vx = positions[c] - positions[a], vy = positions[c + 1] - positions[a + 1], vz = positions[c + 2] - positions[a + 2];
     const nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    const len = Math.hypot(nx, ny, nz);
+    const len = Math.sqrt(nx * nx + ny * ny + nz * nz); // not Math.hypot: several times slower in V8
     areas[t] = len / 2;
     if (len > 0) {
       normals[t * 3] = nx / len;
@@ -81,7 +81,7 @@ export function classifyEdges(tri: Uint32Array, positions: Float64Array, graph: 
     const n0x = normals[t0 * 3], n0y = normals[t0 * 3 + 1], n0z = normals[t0 * 3 + 2];
     const n1x = normals[t1 * 3], n1y = normals[t1 * 3 + 1], n1z = normals[t1 * 3 + 2];
     const cx = n0y * n1z - n0z * n1y, cy = n0z * n1x - n0x * n1z, cz = n0x * n1y - n0y * n1x;
-    const angle = Math.atan2(Math.hypot(cx, cy, cz), n0x * n1x + n0y * n1y + n0z * n1z);
+    const angle = Math.atan2(Math.sqrt(cx * cx + cy * cy + cz * cz), n0x * n1x + n0y * n1y + n0z * n1z);
     const far = tri[t1 * 3 + i1] * 3;
     const a = edgeA[e] * 3;
     const above = n0x * (positions[far] - positions[a]) + n0y * (positions[far + 1] - positions[a + 1]) + n0z * (positions[far + 2] - positions[a + 2]);

@@ -21,39 +21,32 @@ export interface EdgeGraph {
   adjEdge: Uint32Array;
 }
 
-export function isDegenerate(tri: Uint32Array, t: number): boolean {
-  const a = tri[t * 3];
-  const b = tri[t * 3 + 1];
-  const c = tri[t * 3 + 2];
-  return a === b || b === c || a === c;
-}
-
 export function buildEdgeGraph(tri: Uint32Array, vertexCount: number): EdgeGraph {
   const triangleCount = tri.length / 3;
   const halfCount = triangleCount * 3;
   const bucketStart = new Uint32Array(vertexCount + 1);
   for (let t = 0; t < triangleCount; t++) {
-    if (isDegenerate(tri, t)) continue;
-    for (let i = 0; i < 3; i++) {
-      const a = tri[t * 3 + ((i + 1) % 3)];
-      const b = tri[t * 3 + ((i + 2) % 3)];
-      bucketStart[(a < b ? a : b) + 1]++;
-    }
+    const v0 = tri[t * 3], v1 = tri[t * 3 + 1], v2 = tri[t * 3 + 2];
+    if (v0 === v1 || v1 === v2 || v0 === v2) continue;
+    bucketStart[(v1 < v2 ? v1 : v2) + 1]++;
+    bucketStart[(v2 < v0 ? v2 : v0) + 1]++;
+    bucketStart[(v0 < v1 ? v0 : v1) + 1]++;
   }
   for (let v = 0; v < vertexCount; v++) bucketStart[v + 1] += bucketStart[v];
   const fill = bucketStart.slice(0, vertexCount);
   const bucketHigh = new Uint32Array(bucketStart[vertexCount]);
   const bucketHalf = new Uint32Array(bucketStart[vertexCount]);
+  const put = (a: number, b: number, half: number): void => {
+    const at = fill[a < b ? a : b]++;
+    bucketHigh[at] = a < b ? b : a;
+    bucketHalf[at] = half;
+  };
   for (let t = 0; t < triangleCount; t++) {
-    if (isDegenerate(tri, t)) continue;
-    for (let i = 0; i < 3; i++) {
-      const a = tri[t * 3 + ((i + 1) % 3)];
-      const b = tri[t * 3 + ((i + 2) % 3)];
-      const lo = a < b ? a : b;
-      const at = fill[lo]++;
-      bucketHigh[at] = a < b ? b : a;
-      bucketHalf[at] = t * 3 + i;
-    }
+    const v0 = tri[t * 3], v1 = tri[t * 3 + 1], v2 = tri[t * 3 + 2];
+    if (v0 === v1 || v1 === v2 || v0 === v2) continue;
+    put(v1, v2, t * 3);
+    put(v2, v0, t * 3 + 1);
+    put(v0, v1, t * 3 + 2);
   }
 
   // Within a bucket, the half-edges with the same upper vertex are one edge; `seenIn[hi] === lo + 1` marks "already has
@@ -126,7 +119,8 @@ export function edgeLengths(graph: EdgeGraph, positions: Float64Array): Float64A
   for (let e = 0; e < graph.edgeCount; e++) {
     const a = graph.edgeA[e] * 3;
     const b = graph.edgeB[e] * 3;
-    lengths[e] = Math.hypot(positions[b] - positions[a], positions[b + 1] - positions[a + 1], positions[b + 2] - positions[a + 2]);
+    const dx = positions[b] - positions[a], dy = positions[b + 1] - positions[a + 1], dz = positions[b + 2] - positions[a + 2];
+    lengths[e] = Math.sqrt(dx * dx + dy * dy + dz * dz);
   }
   return lengths;
 }

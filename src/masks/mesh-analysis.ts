@@ -141,15 +141,17 @@ export function analyseMesh(input: MaskInput, options: MaskOptions = {}, onProgr
   // triangles that own a feature edge get three fresh corners each
   const { edgeOfHalf } = graph;
   const { edgeClass } = classes;
-  const owns = (t: number): boolean => {
-    for (let i = 0; i < 3; i++) {
-      const e = edgeOfHalf[t * 3 + i];
-      if (e >= 0 && (edgeClass[e] === EDGE_CONVEX || edgeClass[e] === EDGE_CONCAVE)) return true;
-    }
-    return false;
-  };
+  const owner = new Uint8Array(triangles);
   let duplicated = 0;
-  for (let t = 0; t < triangles; t++) if (owns(t)) duplicated++;
+  for (let h = 0; h < edgeOfHalf.length; h++) {
+    const e = edgeOfHalf[h];
+    if (e < 0) continue;
+    const cls = edgeClass[e];
+    if (cls !== EDGE_CONVEX && cls !== EDGE_CONCAVE) continue;
+    const t = (h / 3) | 0;
+    if (!owner[t]) duplicated++;
+    owner[t] = 1;
+  }
   const outputVertices = inputVertices + duplicated * 3;
   const source = new Uint32Array(outputVertices);
   const indices = input.indices.slice();
@@ -165,7 +167,7 @@ export function analyseMesh(input: MaskInput, options: MaskOptions = {}, onProgr
   }
   let next = inputVertices;
   for (let t = 0; t < triangles; t++) {
-    if (!owns(t)) continue;
+    if (!owner[t]) continue;
     const base = next;
     next += 3;
     for (let k = 0; k < 3; k++) {

@@ -27,7 +27,13 @@ export function weldPositions(positions: Float32Array, quantum: number): Weld {
     const qy = Math.round(positions[i * 3 + 1] * inv);
     const qz = Math.round(positions[i * 3 + 2] * inv);
     // `| 0` wraps large cells modulo 2^32, which is fine for a hash
-    let h = (Math.imul(qx | 0, 73856093) ^ Math.imul(qy | 0, 19349663) ^ Math.imul(qz | 0, 83492791)) & mask;
+    let h = Math.imul(qx | 0, 73856093) ^ Math.imul(qy | 0, 19349663) ^ Math.imul(qz | 0, 83492791);
+    // murmur3's finaliser: without it, the grid-aligned cells of a regular mesh cluster and linear probing crawls
+    h ^= h >>> 16;
+    h = Math.imul(h, 0x85ebca6b);
+    h ^= h >>> 13;
+    h = Math.imul(h, 0xc2b2ae35);
+    h = (h ^ (h >>> 16)) & mask;
     for (;;) {
       const slot = table[h];
       if (slot < 0) {
