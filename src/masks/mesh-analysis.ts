@@ -83,10 +83,6 @@ function validate(input: MaskInput): void {
   if (!(input.radius > 0) || !Number.isFinite(input.radius)) throw new Error(`mask analysis: radius must be a positive number, got ${input.radius}`);
   if (input.positions.length % 3 !== 0) throw new Error('mask analysis: positions must hold 3 floats per vertex');
   if (input.indices.length % 3 !== 0) throw new Error('mask analysis: indices must be a triangle list');
-  const n = input.positions.length / 3;
-  for (let k = 0; k < input.indices.length; k++) {
-    if (input.indices[k] >= n) throw new Error(`mask analysis: index ${input.indices[k]} out of range (${n} vertices)`);
-  }
 }
 
 function featureSources(graph: EdgeGraph, edgeClass: Uint8Array, wanted: number, vertexCount: number): Uint8Array {
@@ -118,7 +114,11 @@ export function analyseMesh(input: MaskInput, options: MaskOptions = {}, onProgr
   const triangles = input.indices.length / 3;
   const weld = weldPositions(input.positions, WELD_QUANTUM * R);
   const tri = new Uint32Array(input.indices.length);
-  for (let k = 0; k < tri.length; k++) tri[k] = weld.weldOf[input.indices[k]];
+  for (let k = 0; k < tri.length; k++) {
+    const i = input.indices[k];
+    if (i >= inputVertices) throw new Error(`mask analysis: index ${i} out of range (${inputVertices} vertices)`);
+    tri[k] = weld.weldOf[i];
+  }
   stage('weld');
 
   const graph = buildEdgeGraph(tri, weld.count);
