@@ -240,6 +240,22 @@ describe('analyseMesh: dense solids', () => {
     expect(g.stats.duplicatedTriangles).toBe(0);
   });
 
+  it('non-manifold, inconsistently wound and degenerate triangles: counted, never features, no NaN', () => {
+    // three fins on the edge (0,1), one of them wound against its neighbour, plus a triangle with two corners welded together
+    const positions = new Float32Array([0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0.2, 0.5, 0, 1, 1e-9, 0, 0]);
+    const indices = new Uint32Array([0, 1, 2, 1, 0, 3, 0, 1, 4, 0, 5, 1]);
+    const g = analyseMesh({ positions, indices, radius: 1 });
+    expect(g.stats.weldedVertices).toBe(5); // vertex 5 is within the weld quantum (1e-6·R) of vertex 0
+    expect(g.stats.nonManifoldEdges).toBe(1);
+    expect(g.stats.convexEdges + g.stats.concaveEdges).toBe(0);
+    expect(g.stats.duplicatedTriangles).toBe(0);
+    expect(Array.from(g.vertexMasks).every(Number.isFinite)).toBe(true);
+    // two faces wound against each other across a sharp fold: not a feature either
+    const fold = analyseMesh({ positions: new Float32Array([0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, 0, 1]), indices: new Uint32Array([0, 1, 2, 0, 1, 3]), radius: 1 });
+    expect(fold.stats.nonManifoldEdges).toBe(1);
+    expect(fold.stats.convexEdges + fold.stats.concaveEdges).toBe(0);
+  });
+
   it('rejects indices out of range and a non-positive radius', () => {
     expect(() => analyseMesh({ positions: new Float32Array(9), indices: new Uint32Array([0, 1, 3]), radius: 1 })).toThrow(/out of range/);
     expect(() => analyseMesh({ positions: new Float32Array(9), indices: new Uint32Array([0, 1, 2]), radius: 0 })).toThrow(/radius/);
