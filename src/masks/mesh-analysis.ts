@@ -3,6 +3,13 @@
  * shared/research/masks-ibl.md section A). Pure TypeScript on typed arrays, no DOM: it runs in the mask worker, or in-line
  * where there is no Worker. All distances and curvatures are in units of R, the bounding-sphere radius, so the masks do
  * not depend on model size or mesh density.
+ *
+ * Limits: boundary edges (one face), non-manifold edges (three or more faces) and edges between two faces wound against
+ * each other are never features and bend nothing in H; degenerate triangles (two corners welded) are left out of the edge
+ * graph; zero-area ones have no normal and bend nothing. Vertex distances follow mesh edges, so they run up to ~8 % long
+ * across a grid's diagonal direction; a triangle that spans two feature edges it does not own (a box corner cut) reads
+ * low inside, by less than its own size. Pass the indices with the winding as drawn (after any mirror flip): convex and
+ * concave come from it.
  */
 import { classifyEdges, EDGE_CONCAVE, EDGE_CONVEX, faceGeometry } from './dihedral';
 import { meanCurvature, smoothingFor, smoothOverEdges, vertexAreas } from './curvature';

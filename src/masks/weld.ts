@@ -2,6 +2,8 @@
  * Welds coincident positions on a hash grid, ignoring normals and UVs (glTF splits a vertex wherever its normal or UV
  * changes, which would otherwise cut the surface into disconnected faces with no edges between them).
  * Positions are quantised to `quantum` (1e-6·R by default); two positions weld when they round to the same cell.
+ * Exporters write a split vertex's copies with bit-identical positions, so cell edges do not matter in practice; two points
+ * a hair apart on either side of a cell boundary stay unwelded (and leave a boundary edge there).
  */
 export interface Weld {
   /** welded vertex of every input vertex */
