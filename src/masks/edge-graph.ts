@@ -124,3 +124,31 @@ export function edgeLengths(graph: EdgeGraph, positions: Float64Array): Float64A
   }
   return lengths;
 }
+
+/** the non-degenerate triangles around each welded vertex: triangles[start[v] .. start[v+1]) */
+export interface VertexTriangles {
+  start: Uint32Array;
+  triangles: Uint32Array;
+}
+
+export function vertexTriangles(tri: Uint32Array, vertexCount: number): VertexTriangles {
+  const triangleCount = tri.length / 3;
+  const start = new Uint32Array(vertexCount + 1);
+  const degenerate = (t: number): boolean => tri[t * 3] === tri[t * 3 + 1] || tri[t * 3 + 1] === tri[t * 3 + 2] || tri[t * 3] === tri[t * 3 + 2];
+  for (let t = 0; t < triangleCount; t++) {
+    if (degenerate(t)) continue;
+    start[tri[t * 3] + 1]++;
+    start[tri[t * 3 + 1] + 1]++;
+    start[tri[t * 3 + 2] + 1]++;
+  }
+  for (let v = 0; v < vertexCount; v++) start[v + 1] += start[v];
+  const fill = start.slice(0, vertexCount);
+  const triangles = new Uint32Array(start[vertexCount]);
+  for (let t = 0; t < triangleCount; t++) {
+    if (degenerate(t)) continue;
+    triangles[fill[tri[t * 3]]++] = t;
+    triangles[fill[tri[t * 3 + 1]]++] = t;
+    triangles[fill[tri[t * 3 + 2]]++] = t;
+  }
+  return { start, triangles };
+}

@@ -6,14 +6,14 @@
  *
  * Limits: boundary edges (one face), non-manifold edges (three or more faces) and edges between two faces wound against
  * each other are never features and bend nothing in H; degenerate triangles (two corners welded) are left out of the edge
- * graph; zero-area ones have no normal and bend nothing. Vertex distances follow mesh edges, so they run up to ~8 % long
- * across a grid's diagonal direction; a triangle that spans two feature edges it does not own (a box corner cut) reads
+ * graph; zero-area ones have no normal and bend nothing. Vertex distances are exact from a straight feature edge over flat
+ * parts; over curved parts and past a feature edge's ends the wavefront updates are approximate; a triangle that spans two feature edges it does not own (a box corner cut) reads
  * low inside, by less than its own size. Pass the indices with the winding as drawn (after any mirror flip): convex and
  * concave come from it.
  */
 import { classifyEdges, EDGE_CONCAVE, EDGE_CONVEX, faceGeometry } from './dihedral';
 import { meanCurvature, smoothingFor, smoothOverEdges, vertexAreas } from './curvature';
-import { buildEdgeGraph, edgeLengths, type EdgeGraph } from './edge-graph';
+import { buildEdgeGraph, edgeLengths, vertexTriangles, type EdgeGraph } from './edge-graph';
 import { boundedSurfaceDistance } from './surface-distance';
 import { weldPositions } from './weld';
 
@@ -92,14 +92,17 @@ function validate(input: MaskInput): void {
   if (input.indices.length % 3 !== 0) throw new Error('mask analysis: indices must be a triangle list');
 }
 
-function featureSources(graph: EdgeGraph, edgeClass: Uint8Array, wanted: number, vertexCount: number): Uint8Array {
-  const isSource = new Uint8Array(vertexCount);
+/** the feature edges of one class, and their vertices: where the distance to that class is 0 */
+function featureSources(graph: EdgeGraph, edgeClass: Uint8Array, wanted: number, vertexCount: number): { vertices: Uint8Array; edges: Uint8Array } {
+  const vertices = new Uint8Array(vertexCount);
+  const edges = new Uint8Array(graph.edgeCount);
   for (let e = 0; e < graph.edgeCount; e++) {
     if (edgeClass[e] !== wanted) continue;
-    isSource[graph.edgeA[e]] = 1;
-    isSource[graph.edgeB[e]] = 1;
+    edges[e] = 1;
+    vertices[graph.edgeA[e]] = 1;
+    vertices[graph.edgeB[e]] = 1;
   }
-  return isSource;
+  return { vertices, edges };
 }
 
 export function analyseMesh(input: MaskInput, options: MaskOptions = {}, onProgress?: StageProgress): MaskGeometry {
@@ -141,8 +144,13 @@ export function analyseMesh(input: MaskInput, options: MaskOptions = {}, onProgr
   const smoothH = smoothOverEdges(rawH, area, graph, classes, smoothingFor(smoothRadius * R, lengths));
   stage('curvature');
 
-  const convexDistance = boundedSurfaceDistance(graph, lengths, featureSources(graph, classes.edgeClass, EDGE_CONVEX, weld.count), limit * R);
-  const concaveDistance = boundedSurfaceDistance(graph, lengths, featureSources(graph, classes.edgeClass, EDGE_CONCAVE, weld.count), limit * R);
+  const around = vertexTriangles(tri, weld.count);
+  const distanceTo = (cls: number): Float32Array => {
+    const sources = featureSources(graph, classes.edgeClass, cls, weld.count);
+    return boundedSurfaceDistance(graph, lengths, tri, weld.positions, around, sources.vertices, sources.edges, limit * R);
+  };
+  const convexDistance = distanceTo(EDGE_CONVEX);
+  const concaveDistance = distanceTo(EDGE_CONCAVE);
   stage('distance');
 
   // triangles that own a feature edge get three fresh corners each

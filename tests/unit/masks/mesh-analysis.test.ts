@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { analyseMesh, FAR, type MaskGeometry } from '../../../src/masks/mesh-analysis';
 import {
-  boundingRadius, icosphere, inverted, khronosBox, splitPerFace, torus, torusMeanCurvature, torusVertex, voxelSolid, withRadius, type TestMesh,
+  boundingRadius, icosphere, inverted, khronosBox, splitPerFace, tent, torus, torusMeanCurvature, torusVertex, voxelSolid, withRadius, type TestMesh,
 } from './meshes';
 
 const MAJOR = 1;
@@ -229,6 +229,23 @@ describe('analyseMesh: dense solids', () => {
     expect(g.vertexMasks[last * 3 + CONVEX]).toBeCloseTo(1 / n / r, 5);
     // flat faces: no curvature at all (the bends are all in feature edges)
     for (let v = 0; v < g.stats.inputVertices; v++) expect(Math.abs(g.vertexMasks[v * 3 + CURVATURE])).toBeLessThan(1e-9);
+  });
+
+  it('distances from an oblique ridge are the true surface distances, not zig-zag edge paths (within 2 %)', () => {
+    const n = 32;
+    const mesh = tent(n, 1);
+    const r = boundingRadius(mesh);
+    const g = analyseMesh(withRadius(mesh, r), { wearWidth: 1 });
+    expect(g.stats.convexEdges).toBe(n);
+    let worst = 0;
+    for (let v = 0; v < g.stats.inputVertices; v++) {
+      const [x, y, z] = mesh.positions.subarray(v * 3, v * 3 + 3);
+      const along = (x + y) / 2; // foot on the ridge (t, t, 0)
+      const truth = Math.hypot(x - along, y - along, z) / r;
+      if (truth === 0) expect(g.vertexMasks[v * 3 + CONVEX]).toBe(0);
+      else worst = Math.max(worst, Math.abs(g.vertexMasks[v * 3 + CONVEX] / truth - 1));
+    }
+    expect(worst).toBeLessThan(0.02); // edge paths alone read 15 % long here
   });
 
   it('an open surface: boundary edges are counted and are not features', () => {

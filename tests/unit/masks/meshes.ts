@@ -169,3 +169,23 @@ export function boundingRadius(mesh: TestMesh): number {
   }
   return r;
 }
+
+/**
+ * A tent over the unit square: z = −slope·|x − y| on an n×n grid whose quads are split along the x = y diagonal, so the
+ * ridge is a line of (convex) mesh edges and the perpendicular direction crosses the grid's unconnected diagonals.
+ * An open surface, normals up.
+ */
+export function tent(n: number, slope: number): TestMesh {
+  const positions = new Float32Array((n + 1) * (n + 1) * 3);
+  for (let i = 0; i <= n; i++) {
+    for (let j = 0; j <= n; j++) positions.set([i / n, j / n, -slope * Math.abs(i - j) / n], (i * (n + 1) + j) * 3);
+  }
+  const indices: number[] = [];
+  for (let i = 0; i < n; i++) {
+    for (let j = 0; j < n; j++) {
+      const a = i * (n + 1) + j, b = (i + 1) * (n + 1) + j, c = (i + 1) * (n + 1) + j + 1, d = i * (n + 1) + j + 1;
+      indices.push(a, b, c, a, c, d);
+    }
+  }
+  return { positions, indices: new Uint32Array(indices) };
+}
