@@ -101,11 +101,12 @@ export function buildEdgeGraph(tri: Uint32Array, vertexCount: number): EdgeGraph
   }
   return {
     edgeCount,
-    edgeA: edgeA.slice(0, edgeCount),
-    edgeB: edgeB.slice(0, edgeCount),
-    faceCount: faceCount.slice(0, edgeCount),
-    half0: half0.slice(0, edgeCount),
-    half1: half1.slice(0, edgeCount),
+    // views, not copies: allocating is what costs most here (fresh pages), and these live only as long as the analysis
+    edgeA: edgeA.subarray(0, edgeCount),
+    edgeB: edgeB.subarray(0, edgeCount),
+    faceCount: faceCount.subarray(0, edgeCount),
+    half0: half0.subarray(0, edgeCount),
+    half1: half1.subarray(0, edgeCount),
     edgeOfHalf,
     adjStart,
     adjVertex,
