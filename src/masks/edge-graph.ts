@@ -50,35 +50,45 @@ export function buildEdgeGraph(tri: Uint32Array, vertexCount: number): EdgeGraph
   }
 
   // Within a bucket, the half-edges with the same upper vertex are one edge; `seenIn[hi] === lo + 1` marks "already has
-  // an edge in this bucket", so each bucket is one linear pass even around a high-valence fan.
-  const maxEdges = bucketStart[vertexCount];
-  const edgeA = new Uint32Array(maxEdges);
-  const edgeB = new Uint32Array(maxEdges);
-  const faceCount = new Uint32Array(maxEdges);
-  const half0 = new Int32Array(maxEdges).fill(-1);
-  const half1 = new Int32Array(maxEdges).fill(-1);
-  const edgeOfHalf = new Int32Array(halfCount).fill(-1);
+  // an edge in this bucket", so each bucket is one linear pass even around a high-valence fan. A first pass only counts
+  // the edges, so the per-edge arrays are allocated at their size (fresh pages are what this build spends most on).
   const seenIn = new Uint32Array(vertexCount);
-  const edgeOfHigh = new Uint32Array(vertexCount);
   let edgeCount = 0;
   for (let lo = 0; lo < vertexCount; lo++) {
     for (let j = bucketStart[lo]; j < bucketStart[lo + 1]; j++) {
       const hi = bucketHigh[j];
+      if (seenIn[hi] === lo + 1) continue;
+      seenIn[hi] = lo + 1;
+      edgeCount++;
+    }
+  }
+  const edgeA = new Uint32Array(edgeCount);
+  const edgeB = new Uint32Array(edgeCount);
+  const faceCount = new Uint32Array(edgeCount);
+  const half0 = new Int32Array(edgeCount).fill(-1);
+  const half1 = new Int32Array(edgeCount).fill(-1);
+  const edgeOfHalf = new Int32Array(halfCount).fill(-1);
+  const edgeOfHigh = new Uint32Array(vertexCount);
+  seenIn.fill(0);
+  let e = 0;
+  for (let lo = 0; lo < vertexCount; lo++) {
+    for (let j = bucketStart[lo]; j < bucketStart[lo + 1]; j++) {
+      const hi = bucketHigh[j];
       const half = bucketHalf[j];
-      let e: number;
+      let edge: number;
       if (seenIn[hi] === lo + 1) {
-        e = edgeOfHigh[hi];
+        edge = edgeOfHigh[hi];
       } else {
-        e = edgeCount++;
+        edge = e++;
         seenIn[hi] = lo + 1;
-        edgeOfHigh[hi] = e;
-        edgeA[e] = lo;
-        edgeB[e] = hi;
+        edgeOfHigh[hi] = edge;
+        edgeA[edge] = lo;
+        edgeB[edge] = hi;
       }
-      const k = faceCount[e]++;
-      if (k === 0) half0[e] = half;
-      else if (k === 1) half1[e] = half;
-      edgeOfHalf[half] = e;
+      const k = faceCount[edge]++;
+      if (k === 0) half0[edge] = half;
+      else if (k === 1) half1[edge] = half;
+      edgeOfHalf[half] = edge;
     }
   }
 
@@ -101,12 +111,11 @@ export function buildEdgeGraph(tri: Uint32Array, vertexCount: number): EdgeGraph
   }
   return {
     edgeCount,
-    // views, not copies: allocating is what costs most here (fresh pages), and these live only as long as the analysis
-    edgeA: edgeA.subarray(0, edgeCount),
-    edgeB: edgeB.subarray(0, edgeCount),
-    faceCount: faceCount.subarray(0, edgeCount),
-    half0: half0.subarray(0, edgeCount),
-    half1: half1.subarray(0, edgeCount),
+    edgeA,
+    edgeB,
+    faceCount,
+    half0,
+    half1,
     edgeOfHalf,
     adjStart,
     adjVertex,
