@@ -12,6 +12,7 @@
 import { PROCEDURAL_PARAMS } from './procedural';
 import { STUDY_PARAMS } from './studies';
 import { ENVIRONMENT_PARAMS } from './environment';
+import { LAYER_MASK_PARAMS, PLACEMENT_PARAMS } from './placement';
 
 export type Vec3Value = [number, number, number];
 
@@ -187,6 +188,8 @@ const TIME = [
 const TABLE = [
   ...MATERIAL,
   ...PROCEDURAL_PARAMS,
+  ...LAYER_MASK_PARAMS,
+  ...PLACEMENT_PARAMS,
   ...STUDY_PARAMS,
   ...lightParams(1),
   ...lightParams(2),

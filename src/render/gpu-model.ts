@@ -6,6 +6,11 @@ import { createGeometry, deleteGeometry, type AttributeData, type Geometry } fro
 import { ResourceScope } from '../gl/scope';
 import { createImageTexture } from '../gl/texture';
 import { mat3 } from 'gl-matrix';
+import type { MaskGeometry } from '../masks/mesh-analysis';
+import { remapPrimitive, type MaskedArrays } from '../masks/remap';
+
+/** Attribute locations of the placement-mask data (mesh.vert.glsl; 0–5 are the glTF attributes). */
+export const MASK_ATTRIBUTES = { vertexMasks: 6, convexEdges: 7, concaveEdges: 8 } as const;
 
 export interface GpuTexture {
   texture: WebGLTexture;
@@ -29,6 +34,8 @@ export interface GpuPrimitive {
   hasUv1: boolean;
   hasTangents: boolean;
   hasColors: boolean;
+  /** Carries the placement-mask attributes (after applyMasks): HAS_MESH_MASKS. */
+  hasMeshMasks: boolean;
   mode: number; // gl.TRIANGLES, or gl.TRIANGLE_STRIP with primitive restart
   triangles: number;
   /** Centroid, for back-to-front sorting of blended primitives. */
@@ -82,7 +89,7 @@ export class GpuModel {
   private scope = new ResourceScope();
 
   constructor(
-    gl: WebGL2RenderingContext,
+    private gl: WebGL2RenderingContext,
     readonly asset: Asset,
     images: (ImageBitmap | null)[],
   ) {
@@ -104,27 +111,41 @@ export class GpuModel {
     const fallback = this.material(DEFAULT_MATERIAL, texture);
 
     for (const p of asset.primitives) {
-      const attributes: AttributeData[] = [
-        { location: 0, size: 3, data: p.positions },
-        { location: 1, size: 3, data: p.normals },
-      ];
-      if (p.uv0) attributes.push({ location: 2, size: 2, data: p.uv0 });
-      if (p.uv1) attributes.push({ location: 3, size: 2, data: p.uv1 });
-      if (p.tangents) attributes.push({ location: 4, size: 4, data: p.tangents });
-      if (p.colors) attributes.push({ location: 5, size: 4, data: p.colors });
-      const geometry = this.scope.own(createGeometry(gl, attributes, p.indices), (g) => deleteGeometry(gl, g));
       this.primitives.push({
-        geometry,
+        geometry: uploadArrays(gl, p, null),
         material: materials[p.material] ?? fallback,
         hasUv0: !!p.uv0,
         hasUv1: !!p.uv1,
         hasTangents: !!p.tangents,
         hasColors: !!p.colors,
+        hasMeshMasks: false,
         mode: p.strip ? gl.TRIANGLE_STRIP : gl.TRIANGLES,
         triangles: p.strip ? p.strip.triangles : p.indices.length / 3,
         centroid: centroid(p),
       });
     }
+    this.heightRange = heightRange(asset);
+  }
+
+  /** Lowest and highest y of the model (normalised model space): the height mask's ends. */
+  readonly heightRange: [number, number];
+
+  /**
+   * Replaces each primitive's geometry by its mask geometry (null: leave that one alone): the
+   * same triangles, with fresh corners where a triangle owns a feature edge, and the mask data
+   * as attributes. Returns the CPU arrays now on the GPU, per primitive (the vertex AO reads them).
+   */
+  applyMasks(results: readonly (MaskGeometry | null)[]): (MaskedArrays | null)[] {
+    return this.primitives.map((prim, i) => {
+      const m = results[i];
+      const desc = this.asset.primitives[i];
+      if (!m || !desc || desc.strip) return null;
+      const arrays = remapPrimitive(desc, m);
+      deleteGeometry(this.gl, prim.geometry);
+      prim.geometry = uploadArrays(this.gl, arrays, arrays);
+      prim.hasMeshMasks = true;
+      return arrays;
+    });
   }
 
   private material(desc: MaterialDesc, texture: (ref: TextureRef | null, srgb: boolean) => GpuTexture | null): GpuMaterial {
@@ -140,8 +161,38 @@ export class GpuModel {
 
   dispose(): void {
     this.scope.dispose();
+    for (const prim of this.primitives) deleteGeometry(this.gl, prim.geometry);
     this.primitives.length = 0;
   }
+}
+
+/** The vertex arrays of a primitive (and its mask attributes, if any) in one vertex array object. */
+function uploadArrays(
+  gl: WebGL2RenderingContext,
+  p: Pick<MaskedArrays, 'positions' | 'normals' | 'uv0' | 'uv1' | 'tangents' | 'colors' | 'indices'>,
+  masks: Pick<MaskedArrays, 'vertexMasks' | 'convexEdges' | 'concaveEdges'> | null,
+): Geometry {
+  const attributes: AttributeData[] = [
+    { location: 0, size: 3, data: p.positions },
+    { location: 1, size: 3, data: p.normals },
+  ];
+  if (p.uv0) attributes.push({ location: 2, size: 2, data: p.uv0 });
+  if (p.uv1) attributes.push({ location: 3, size: 2, data: p.uv1 });
+  if (p.tangents) attributes.push({ location: 4, size: 4, data: p.tangents });
+  if (p.colors) attributes.push({ location: 5, size: 4, data: p.colors });
+  if (masks) for (const [name, location] of Object.entries(MASK_ATTRIBUTES)) attributes.push({ location, size: 3, data: masks[name as keyof typeof MASK_ATTRIBUTES] });
+  return createGeometry(gl, attributes, p.indices);
+}
+
+function heightRange(asset: Asset): [number, number] {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (const p of asset.primitives)
+    for (let i = 1; i < p.positions.length; i += 3) {
+      lo = Math.min(lo, p.positions[i]);
+      hi = Math.max(hi, p.positions[i]);
+    }
+  return Number.isFinite(lo) ? [lo, hi] : [-1, 1];
 }
 
 /** Decodes the asset's encoded images; an undecodable one becomes null plus a warning. */

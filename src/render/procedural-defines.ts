@@ -23,9 +23,51 @@ export function withDerivedDefines(d: Defines): Defines {
   if (!anyLayer && !debug) {
     // Nothing reads the noise: drop every procedural switch so all such variants share one program.
     for (const k of Object.keys(out)) if (PROCEDURAL_KEYS.has(k)) delete out[k];
+    delete out.HAS_MESH_MASKS;
     return out;
   }
   out.PROCEDURAL = true;
+  placementDefines(out);
   if (out.BUMP_LAYER === true && (out.BUMP_METHOD ?? ENUM_CONSTANTS.BUMP_METHOD_ANALYTIC) === ENUM_CONSTANTS.BUMP_METHOD_ANALYTIC) out.NOISE_GRADIENT = true;
   return out;
+}
+
+/** Each layer's switch and the define of the placement mask it picks (schema: params/placement.ts). */
+const LAYER_MASKS: readonly (readonly [layer: string, mask: string])[] = [
+  ['DIRT_LAYER', 'DIRT_MASK'],
+  ['ROUGHNESS_LAYER', 'ROUGHNESS_MASK'],
+  ['ALBEDO_LAYER', 'ALBEDO_MASK'],
+  ['METALLIC_LAYER', 'METALLIC_MASK'],
+  ['BUMP_LAYER', 'BUMP_MASK'],
+  ['RELIEF_LAYER', 'RELIEF_MASK'],
+];
+
+/** The debug views that show a mask or its inputs: they need the mask data too. */
+const MASK_VIEWS: ReadonlySet<number> = new Set(
+  Object.entries(ENUM_CONSTANTS)
+    .filter(([name]) => /^DEBUG_VIEW_(MASK_|CURVATURE$)/.test(name))
+    .map(([, index]) => index),
+);
+
+/**
+ * PLACEMENT_MASKS when a layer that is on picks a mask, or a mask view shows; a layer that is off
+ * loses its *_MASK define (it changes no code), so such variants share one program.
+ */
+function placementDefines(out: Defines): void {
+  let any = MASK_VIEWS.has(out.DEBUG_VIEW as number);
+  for (const [layer, mask] of LAYER_MASKS) {
+    if (out[layer] !== true || out[mask] === ENUM_CONSTANTS.MASK_EVERYWHERE) delete out[mask];
+    else if (out[mask] !== undefined) any = true;
+  }
+  if (any) out.PLACEMENT_MASKS = true;
+  else {
+    // Nothing draws a mask: the mask data and its height end change no code.
+    delete out.MASK_HEIGHT_FROM;
+    delete out.HAS_MESH_MASKS;
+  }
+}
+
+/** True when the defines draw placement masks (the app then computes the model's mask data). */
+export function needsPlacementMasks(d: Defines): boolean {
+  return withDerivedDefines(d).PLACEMENT_MASKS === true;
 }

@@ -79,6 +79,8 @@ interface FrameInputs {
   environment: Environment | null;
   /** The drawn model's bounding sphere in its own units: noise space 'world' maps back to them. */
   bounds: { center: readonly number[]; radius: number };
+  /** The drawn model's lowest and highest y (normalised model space): the height mask's ends. */
+  heightRange: readonly [number, number];
   /** Programs whose frame-wide uniforms are already set this frame. */
   uploaded: Set<Program>;
   shaderError: string | null;
@@ -111,6 +113,7 @@ export class Renderer {
     if (prim.hasUv1) d.HAS_UV1 = true;
     if (prim.hasTangents) d.HAS_TANGENTS = true;
     if (prim.hasColors) d.HAS_COLOR_0 = true;
+    if (prim.hasMeshMasks) d.HAS_MESH_MASKS = true; // dropped again unless a mask is drawn (procedural-defines.ts)
     for (const { define: name, texture: tex } of materialTextures(m)) {
       if (!tex) continue;
       d[`HAS_${name}_MAP`] = true;
@@ -135,7 +138,8 @@ export class Renderer {
     const b = model?.asset.bounds;
     // A model collapsed to a point was only centred, not scaled (gltf/normalise.ts).
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
-    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, uploaded: new Set(), shaderError: null };
+    const heightRange = model?.heightRange ?? [-1, 1];
+    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, uploaded: new Set(), shaderError: null };
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
@@ -210,8 +214,10 @@ export class Renderer {
 
   /** The primitive's program under this frame's defines; on a compile error, its last good one. */
   private programFor(prim: GpuPrimitive, inputs: FrameInputs): Program | null {
+    // The primitive's own state is part of its variant: its mask data arrives after the first frames.
+    const key = prim.hasMeshMasks ? `${inputs.definesKey}|masks` : inputs.definesKey;
     const cached = this.chosen.get(prim);
-    if (cached?.definesKey === inputs.definesKey && cached.program) return cached.program;
+    if (cached?.definesKey === key && cached.program) return cached.program;
     const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines));
     let program: Program | null;
     if (p instanceof ShaderError) {
@@ -221,7 +227,7 @@ export class Renderer {
       return program;
     }
     this.lastGood.set(prim, p);
-    this.chosen.set(prim, { definesKey: inputs.definesKey, program: p });
+    this.chosen.set(prim, { definesKey: key, program: p });
     return p;
   }
 
@@ -237,6 +243,7 @@ export class Renderer {
     gl.uniform1f(program.location('u_time'), inputs.time);
     gl.uniform3fv(program.location('u_modelOrigin'), inputs.bounds.center);
     gl.uniform1f(program.location('u_modelRadius'), inputs.bounds.radius);
+    gl.uniform2fv(program.location('u_modelHeightRange'), inputs.heightRange);
     inputs.scene?.bind(program);
     inputs.environment?.bind(program);
     uploadFrameUniforms(gl, program, inputs.uniforms);

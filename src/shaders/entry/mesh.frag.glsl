@@ -32,6 +32,7 @@ precision highp float;
 #include "bump/procedural-bump.glsl"
 #include "studies/nature-study.glsl"
 #include "material/debug-views.glsl"
+#include "masks/placement.glsl"
 #endif
 
 in vec3 v_worldPosition;
@@ -48,6 +49,12 @@ in vec4 v_tangent;
 #endif
 #ifdef HAS_COLOR_0
 in vec4 v_color;
+#endif
+
+#ifdef PLACEMENT_MASKS
+in vec3 v_maskVertex;   // (d_convex, d_concave, R·H), masks/placement.glsl
+in vec3 v_convexEdges;  // per-corner distances to the triangle's convex feature edges
+in vec3 v_concaveEdges;
 #endif
 
 uniform vec3 u_cameraPosition;
@@ -140,6 +147,10 @@ uniform float u_sunIntensity, u_limbDarkening;
 uniform vec3 u_marbleColorA, u_marbleColorB;
 uniform float u_marbleSharpness;
 uniform vec3 u_waterColor;
+// Placement masks (schema group Placement) and the model's lowest and highest y.
+uniform float u_maskEdgeWidth, u_maskCurvature, u_maskBreakup, u_maskLevel, u_maskContrast, u_maskHeightRange;
+uniform vec3 u_maskUp;
+uniform vec2 u_modelHeightRange;
 #endif
 
 out vec4 fragColor;
@@ -223,9 +234,35 @@ ReliefLayer reliefLayer() {
   return ReliefLayer(u_reliefColor, u_reliefAmount, u_reliefSharpness, u_reliefRoughness, u_reliefMetallic);
 }
 
-// Each layer's placement mask (masks/placement.glsl): 1 everywhere until a layer picks one.
-LayerMasks layerMasks(NoiseField field) {
+PlacementParams placementParams() {
+  return PlacementParams(u_maskEdgeWidth, u_maskCurvature, u_maskBreakup, u_maskLevel, u_maskContrast, u_maskUp, u_maskHeightRange);
+}
+
+#ifdef PLACEMENT_MASKS
+PlacementInputs placementInputs() {
+  float span = max(u_modelHeightRange.y - u_modelHeightRange.x, 1e-6);
+  float heightFraction = clamp((v_modelPosition.y - u_modelHeightRange.x) / span, 0.0, 1.0);
+  return PlacementInputs(v_maskVertex, v_convexEdges, v_concaveEdges, vertexAoVarying(), normalize(v_normal), heightFraction);
+}
+#endif
+
+// The placement masks after break-up by the layers' fBm (all 0 without PLACEMENT_MASKS).
+PlacementMasks placement(NoiseField field) {
+#ifdef PLACEMENT_MASKS
+  return placementMasks(placementInputs(), placementParams(), field.fbm.x);
+#else
+  return PlacementMasks(0.0, 0.0, 0.0, 0.0);
+#endif
+}
+
+// Each layer's placement mask: the one its *_MASK define picks, 1 everywhere without masks.
+LayerMasks layerMasks(PlacementMasks m) {
+#ifdef PLACEMENT_MASKS
+  return LayerMasks(selectMask(m, DIRT_MASK), selectMask(m, ROUGHNESS_MASK), selectMask(m, ALBEDO_MASK),
+                    selectMask(m, METALLIC_MASK), selectMask(m, BUMP_MASK), selectMask(m, RELIEF_MASK));
+#else
   return everywhere();
+#endif
 }
 
 NatureStudy natureStudy() {
@@ -268,7 +305,8 @@ void main() {
   np.seed = u_noiseSeed; // a lattice shift inside the hash (noise/field.glsl), not an offset of p
   NoiseField field = sampleNoiseField(p, np, footprint);
 
-  LayerMasks masks = layerMasks(field);
+  PlacementMasks placed = placement(field);
+  LayerMasks masks = layerMasks(placed);
   applyMaterialLayers(s, field, materialLayers(), masks);
   float threshold = bumpThreshold(u_bumpThreshold);
   vec4 heightSource = fieldFractal(field, BUMP_FRACTAL);

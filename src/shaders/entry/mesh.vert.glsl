@@ -33,6 +33,21 @@ layout(location = 4) in vec4 a_tangent;
 layout(location = 5) in vec4 a_color;
 #endif
 
+#ifdef PLACEMENT_MASKS
+// Placement-mask data per vertex (src/masks/mesh-analysis.ts, masks/placement.glsl): distances to
+// the nearest convex / concave feature edge and R·H, and the per-corner exact edge distances.
+#ifdef HAS_MESH_MASKS
+layout(location = 6) in vec3 a_maskVertex;
+layout(location = 7) in vec3 a_convexEdges;
+layout(location = 8) in vec3 a_concaveEdges;
+#endif
+out vec3 v_maskVertex;
+out vec3 v_convexEdges;
+out vec3 v_concaveEdges;
+// "No feature edge here" (FAR of src/masks/mesh-analysis.ts), until the model's data arrives.
+const float MASK_FAR = 1000.0;
+#endif
+
 uniform mat4 u_model;
 uniform mat3 u_normalMatrix;
 uniform mat4 u_viewProjection;
@@ -78,6 +93,17 @@ void main() {
 #endif
 #ifdef HAS_COLOR_0
   v_color = a_color;
+#endif
+#ifdef PLACEMENT_MASKS
+#ifdef HAS_MESH_MASKS
+  v_maskVertex = a_maskVertex;
+  v_convexEdges = a_convexEdges;
+  v_concaveEdges = a_concaveEdges;
+#else
+  v_maskVertex = vec3(MASK_FAR, MASK_FAR, 0.0);
+  v_convexEdges = vec3(MASK_FAR);
+  v_concaveEdges = vec3(MASK_FAR);
+#endif
 #endif
   gl_Position = u_viewProjection * world;
 }
