@@ -17,6 +17,7 @@ import { num, type Params } from './params/schema';
 import type { Asset } from './gltf/asset';
 import { loadModel, type ModelFiles, type ModelSource } from './gltf/load';
 import { readPixelsToPng } from './render/screenshot';
+import { ModelVertexAo } from './render/masks/model-ao';
 
 export type AppState = 'loading' | 'ready' | 'error';
 
@@ -39,7 +40,11 @@ export interface AppInfo {
   contextLost: boolean;
   /** Milliseconds the environment light's last build took (null: none built). */
   environmentBuildMs: number | null;
-  /** Work still under way: a frame scheduled, a model loading, or the validator checking one. Tests wait for false. */
+  /** The model's per-vertex ambient occlusion, fraction of its directions done (0 without a model). */
+  aoProgress: number;
+  /** Milliseconds from the model (or the restored context) being ready to its AO being done; null until done. */
+  aoMs: number | null;
+  /** Work still under way: a frame scheduled, a model loading, the validator checking one, or the AO refining. Tests wait for false. */
   pending: boolean;
 }
 
@@ -70,6 +75,8 @@ export class App {
   private renderer: Renderer;
   private controls: OrbitControls;
   private gpuModel: GpuModel | null = null;
+  /** The model's vertex AO, refined a slice per frame until done (render/masks/model-ao.ts). */
+  private vertexAo: ModelVertexAo | null = null;
   private images: (ImageBitmap | null)[] = [];
   private asset: Asset | null = null;
   private scheduled = 0;
@@ -137,9 +144,12 @@ export class App {
         const images = await decodeImages(asset);
         if (this.lost) throw new Error('the WebGL context is lost; the model will be shown when it is restored');
         const next = new GpuModel(this.gl, asset, images);
-        this.renderer.warmUp(next, this.store.peek(), this.environmentFor(this.store.peek()));
+        const nextAo = this.createVertexAo(next, asset);
+        this.renderer.warmUp(next, this.store.peek(), this.environmentFor(this.store.peek()), nextAo);
+        this.vertexAo?.dispose();
         this.gpuModel?.dispose();
         this.gpuModel = next;
+        this.vertexAo = nextAo;
         this.asset = asset;
         this.images = images;
         this.lastError = null;
@@ -184,6 +194,31 @@ export class App {
     }
   }
 
+  /** The model's vertex AO, or null (with a warning) where it cannot be computed. */
+  private createVertexAo(model: GpuModel, asset: Asset): ModelVertexAo | null {
+    try {
+      return new ModelVertexAo(this.gl, model, this.renderer.programs);
+    } catch (e) {
+      asset.warnings.push(`ambient occlusion is not available here (${e instanceof Error ? e.message : String(e)})`);
+      return null;
+    }
+  }
+
+  /** Renders this frame's slice of the AO; true while more remains (another frame is needed). */
+  private refineVertexAo(): boolean {
+    const ao = this.vertexAo;
+    if (!ao || ao.done) return false;
+    try {
+      return !ao.step();
+    } catch (e) {
+      this.asset?.warnings.push(`ambient occlusion failed (${e instanceof Error ? e.message : String(e)})`);
+      this.options.onWarnings?.(this.warnings);
+      ao.dispose();
+      this.vertexAo = null;
+      return false;
+    }
+  }
+
   requestRender(): void {
     if (this.scheduled || this.lost) return;
     if (!this.visible || !this.onScreen) return; // resumed by the visibility watchers
@@ -208,8 +243,9 @@ export class App {
     const animated = isAnimated(params);
     if (spin !== 0 && dt > 0) this.camera.rotate(spin * dt, 0);
     if (animated) this.time += dt * num(params, 'timeSpeed');
+    const refining = this.refineVertexAo(); // before the draw, so the frame shows it
     this.drawNow();
-    if (spin !== 0 || animated) this.requestRender();
+    if (spin !== 0 || animated || refining) this.requestRender();
     else this.lastTime = 0;
   }
 
@@ -258,7 +294,7 @@ export class App {
     let scene = null;
     if (params.study === 'water') scene = this.water ??= new WaterScene(this.gl, this.renderer.programs);
     const environment = this.environmentFor(params);
-    return { model: this.gpuModel, camera: this.camera, params, time: this.time, scene, environment, transparent: this.options.alpha ?? false, width, height };
+    return { model: this.gpuModel, vertexAo: this.vertexAo, camera: this.camera, params, time: this.time, scene, environment, transparent: this.options.alpha ?? false, width, height };
   }
 
   private environmentFor(params: Readonly<Params>): Environment | null {
@@ -301,7 +337,9 @@ export class App {
       programs: this.renderer.programs.size,
       contextLost: this.lost,
       environmentBuildMs: this.environment?.buildMs ?? null,
-      pending: this.scheduled !== 0 || this.busy > 0,
+      aoProgress: this.vertexAo?.progress ?? 0,
+      aoMs: this.vertexAo?.elapsedMs ?? null,
+      pending: this.scheduled !== 0 || this.busy > 0 || (this.vertexAo !== null && !this.vertexAo.done),
     };
   }
 
@@ -353,6 +391,7 @@ export class App {
       if (this.scheduled) cancelAnimationFrame(this.scheduled);
       this.scheduled = 0;
       this.gpuModel = null; // its GL handles died with the context
+      this.vertexAo = null;
       this.water = null;
       this.environment = null;
     };
@@ -360,7 +399,10 @@ export class App {
       this.lost = false;
       // Every GL object died with the context; the next frame's description rebuilds the rest.
       this.renderer = new Renderer(this.gl, { extraDefines: this.options.extraDefines });
-      if (this.asset) this.gpuModel = new GpuModel(this.gl, this.asset, this.images);
+      if (this.asset) {
+        this.gpuModel = new GpuModel(this.gl, this.asset, this.images);
+        this.vertexAo = this.createVertexAo(this.gpuModel, this.asset); // recomputed from scratch
+      }
       this.requestRender();
     };
     this.canvas.addEventListener('webglcontextlost', onLost);
@@ -375,6 +417,7 @@ export class App {
     if (this.scheduled) cancelAnimationFrame(this.scheduled);
     for (const d of this.disposers) d();
     this.controls.dispose();
+    this.vertexAo?.dispose();
     this.gpuModel?.dispose();
     this.water?.dispose();
     this.environment?.dispose();

@@ -246,8 +246,9 @@ const TEACHING = [
       { value: 'roughness', label: 'Roughness after layers' },
       { value: 'metallic', label: 'Metallic after layers' },
       { value: 'relief', label: 'Relief colour mask' },
+      { value: 'ao', label: 'Ambient occlusion (per vertex)' },
     ],
-    doc: 'Shows one stage of the pipeline instead of the lit image: the raw noise, the bump height, the perturbed normal, or a material channel after the layers.',
+    doc: 'Shows one stage of the pipeline instead of the lit image: the raw noise, the bump height, the perturbed normal, a material channel after the layers, or the per-vertex ambient occlusion (1 white: open, 0 black: enclosed within 0.35 of the model radius; computed on the GPU after the model loads and refined over a few frames).',
   },
 ] as const satisfies readonly ParamDef[];
 

@@ -33,6 +33,8 @@ export interface GpuPrimitive {
   triangles: number;
   /** Centroid, for back-to-front sorting of blended primitives. */
   centroid: [number, number, number];
+  /** The CPU-side primitive (positions, normals, indices): what the vertex AO draws from. */
+  source: PrimitiveDesc;
 }
 
 export const DEFAULT_MATERIAL: MaterialDesc = {
@@ -123,6 +125,7 @@ export class GpuModel {
         mode: p.strip ? gl.TRIANGLE_STRIP : gl.TRIANGLES,
         triangles: p.strip ? p.strip.triangles : p.indices.length / 3,
         centroid: centroid(p),
+        source: p,
       });
     }
   }

@@ -16,9 +16,12 @@ import { variantKey } from './include';
 import { ALPHA_MODES, ENUM_CONSTANTS } from './enum-defines';
 import type { StudyScene } from './water-scene';
 import type { Environment } from './environment/environment';
+import type { ModelVertexAo, VertexAoMap } from './masks/model-ao';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
+/** Texture unit of a primitive's vertex AO map (vertex stage; the material uses 0–4, the scene 5–7). */
+const VERTEX_AO_UNIT = 8;
 
 
 /** The glTF material's texture slots: their #define stem, uniform stem and texture unit (index). */
@@ -44,6 +47,8 @@ export interface Frame {
   scene: StudyScene | null;
   /** The environment light (image-based light, background), or null under environment=none. */
   environment: Environment | null;
+  /** The model's per-vertex AO maps (render/masks), bound per primitive under HAS_VERTEX_AO; absent: none. */
+  vertexAo?: ModelVertexAo | null;
   /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
   transparent: boolean;
   width: number;
@@ -76,6 +81,7 @@ interface FrameInputs {
   environment: Environment | null;
   /** The drawn model's bounding sphere in its own units: noise space 'world' maps back to them. */
   bounds: { center: readonly number[]; radius: number };
+  vertexAo: ModelVertexAo | null;
   /** Programs whose frame-wide uniforms are already set this frame. */
   uploaded: Set<Program>;
   shaderError: string | null;
@@ -101,9 +107,10 @@ export class Renderer {
   }
 
   /** Defines for one primitive under the frame's defines. */
-  private variant(prim: GpuPrimitive, frameDefines: Defines): Defines {
+  private variant(prim: GpuPrimitive, frameDefines: Defines, ao: VertexAoMap | null): Defines {
     const m = prim.material;
     const d: Defines = { ...frameDefines };
+    if (ao) d.HAS_VERTEX_AO = true;
     if (prim.hasUv0) d.HAS_UV0 = true;
     if (prim.hasUv1) d.HAS_UV1 = true;
     if (prim.hasTangents) d.HAS_TANGENTS = true;
@@ -125,6 +132,7 @@ export class Renderer {
     model: GpuModel | null,
     environment: Environment | null,
     uniforms: readonly FrameUniform[] = frameUniforms(params),
+    vertexAo: ModelVertexAo | null = null,
   ): FrameInputs {
     const defines = { ...paramDefines(params), ...this.options.extraDefines };
     // No maps (none, not built, or failed): the constant ambient term.
@@ -132,12 +140,12 @@ export class Renderer {
     const b = model?.asset.bounds;
     // A model collapsed to a point was only centred, not scaled (gltf/normalise.ts).
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
-    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, uploaded: new Set(), shaderError: null };
+    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, vertexAo, uploaded: new Set(), shaderError: null };
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
-  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null): void {
-    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null);
+  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null, vertexAo: ModelVertexAo | null = null): void {
+    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null, undefined, vertexAo);
     for (const prim of model.primitives) this.programFor(prim, inputs);
   }
 
@@ -155,7 +163,8 @@ export class Renderer {
     const uniforms = frameUniforms(params); // converted once: the study's passes and every mesh program share it
     const prepared = frame.scene?.prepare(params, frame.time, uniforms);
     const model = prepared ? prepared.model : frame.model;
-    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms);
+    // The study's own scene (the water grid) has no AO maps.
+    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null));
     inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? null;
     const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
     if (!model) return stats;
@@ -202,9 +211,11 @@ export class Renderer {
 
   /** The primitive's program under this frame's defines; on a compile error, its last good one. */
   private programFor(prim: GpuPrimitive, inputs: FrameInputs): Program | null {
+    const ao = inputs.vertexAo?.mapFor(prim) ?? null;
+    const key = ao ? `${inputs.definesKey}|ao` : inputs.definesKey;
     const cached = this.chosen.get(prim);
-    if (cached?.definesKey === inputs.definesKey && cached.program) return cached.program;
-    const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines));
+    if (cached?.definesKey === key && cached.program) return cached.program;
+    const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao));
     let program: Program | null;
     if (p instanceof ShaderError) {
       inputs.shaderError = p.message;
@@ -213,7 +224,7 @@ export class Renderer {
       return program;
     }
     this.lastGood.set(prim, p);
-    this.chosen.set(prim, { definesKey: inputs.definesKey, program: p });
+    this.chosen.set(prim, { definesKey: key, program: p });
     return p;
   }
 
@@ -241,6 +252,7 @@ export class Renderer {
     gl.useProgram(program.handle);
     this.uploadFrameUniforms(program, inputs);
     this.uploadMaterial(program, prim);
+    this.bindVertexAo(program, inputs.vertexAo?.mapFor(prim) ?? null);
 
     if (prim.material.desc.doubleSided) gl.disable(gl.CULL_FACE);
     else {
@@ -251,6 +263,15 @@ export class Renderer {
     gl.drawElements(prim.mode, prim.geometry.count, gl.UNSIGNED_INT, 0);
     stats.drawCalls++;
     stats.triangles += prim.triangles;
+  }
+
+  private bindVertexAo(program: Program, ao: VertexAoMap | null): void {
+    if (!ao) return;
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + VERTEX_AO_UNIT);
+    gl.bindTexture(gl.TEXTURE_2D, ao.texture);
+    gl.uniform1i(program.location('u_vertexAoMap'), VERTEX_AO_UNIT);
+    gl.uniform1i(program.location('u_vertexAoWidth'), ao.width);
   }
 
   private uploadMaterial(program: Program, prim: GpuPrimitive): void {

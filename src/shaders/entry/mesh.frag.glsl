@@ -9,7 +9,7 @@
 // and sRGB encoding. The in/uniform declarations live here; the small functions before main()
 // only gather them into the chunks' structs.
 //
-// Variant defines: HAS_UV0/1, HAS_TANGENTS, HAS_COLOR_0, HAS_*_MAP with *_UV (0|1), ALPHA_MODE
+// Variant defines: HAS_UV0/1, HAS_TANGENTS, HAS_COLOR_0, HAS_VERTEX_AO (v_ao), HAS_*_MAP with *_UV (0|1), ALPHA_MODE
 // (ALPHA_MODE_OPAQUE, _MASK, _BLEND), DOUBLE_SIDED, MATERIAL_OVERRIDE, SHADING, TONEMAP,
 // UNLIT_FLAT, ENVIRONMENT, PROCEDURAL with the schema's procedural defines (src/params/procedural.ts,
 // studies.ts) and NOISE_GRADIENT. Enum defines are compared with their named constants
@@ -48,6 +48,9 @@ in vec4 v_tangent;
 #endif
 #ifdef HAS_COLOR_0
 in vec4 v_color;
+#endif
+#ifdef HAS_VERTEX_AO
+in float v_ao; // per-vertex ambient occlusion (masks/vertex-ao.glsl)
 #endif
 
 uniform vec3 u_cameraPosition;
@@ -170,6 +173,14 @@ vec4 vertexColor() {
 #endif
 }
 
+float vertexAoVarying() {
+#ifdef HAS_VERTEX_AO
+  return v_ao;
+#else
+  return 1.0;
+#endif
+}
+
 GltfFactors gltfFactors() {
   return GltfFactors(u_baseColorFactor, u_metallicFactor, u_roughnessFactor, u_normalScale, u_occlusionStrength, u_emissive);
 }
@@ -279,7 +290,7 @@ void main() {
 #endif
   applyStudyMaterial(s, field, natureStudy());
 #if DEBUG_VIEW != DEBUG_VIEW_FINAL
-  fragColor = vec4(debugViewColor(field, height, s, relief), 1.0);
+  fragColor = vec4(debugViewColor(field, height, s, relief, vertexAoVarying()), 1.0);
   return;
 #endif
 #endif

@@ -1,7 +1,8 @@
 #version 300 es
 // Mesh vertex stage: model → world → clip, and the varyings the material and the procedural
 // layers need. Positions arrive already in the normalised model space (unit bounding sphere),
-// which is also the noise space of the procedural layers (v_modelPosition).
+// which is also the noise space of the procedural layers (v_modelPosition). With HAS_VERTEX_AO,
+// the vertex's ambient occlusion (masks/vertex-ao.glsl, by gl_VertexID) goes out as v_ao.
 
 precision highp float;
 
@@ -10,6 +11,8 @@ precision highp float;
 #define WATER_SURFACE
 #endif
 #endif
+
+#include "masks/vertex-ao.glsl"
 
 #ifdef WATER_SURFACE
 // (height, normal) per grid vertex, from the water height pass (entry/water-height.frag.glsl).
@@ -52,6 +55,9 @@ out vec4 v_tangent;
 #ifdef HAS_COLOR_0
 out vec4 v_color;
 #endif
+#ifdef HAS_VERTEX_AO
+out float v_ao;
+#endif
 
 void main() {
   vec3 position = a_position;
@@ -78,6 +84,9 @@ void main() {
 #endif
 #ifdef HAS_COLOR_0
   v_color = a_color;
+#endif
+#ifdef HAS_VERTEX_AO
+  v_ao = vertexAo();
 #endif
   gl_Position = u_viewProjection * world;
 }

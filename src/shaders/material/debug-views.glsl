@@ -1,12 +1,12 @@
 // material/debug-views.glsl -- the teaching views (schema "Pipeline stage"): one stage of the
 // procedural pipeline shown in place of the lit image, as a display colour.
 //
-//   debugViewColor(field, height, s, relief) for DEBUG_VIEW:
+//   debugViewColor(field, height, s, relief, ao) for DEBUG_VIEW:
 //     DEBUG_VIEW_FBM         fBm * 0.5 + 0.5        DEBUG_VIEW_NORMAL     N * 0.5 + 0.5
 //     DEBUG_VIEW_TURBULENCE  turbulence             DEBUG_VIEW_ALBEDO     sRGB(albedo after layers)
 //     DEBUG_VIEW_MARBLE      marble                 DEBUG_VIEW_ROUGHNESS  roughness after layers
 //     DEBUG_VIEW_HEIGHT      clamp(2 h + 0.5, 0, 1) DEBUG_VIEW_METALLIC   metallic after layers
-//     DEBUG_VIEW_RELIEF      the relief colour mask
+//     DEBUG_VIEW_RELIEF      the relief colour mask DEBUG_VIEW_AO         vertex AO (1 without a map)
 //   (DEBUG_VIEW_FINAL is the lit image: the caller does not ask for a view.)
 // Reference: the debug channels of KhronosGroup/glTF-Sample-Viewer (source/Renderer/shaders).
 
@@ -17,7 +17,7 @@
 #include "noise/field.glsl"
 #include "material/surface-point.glsl"
 
-vec3 debugViewColor(NoiseField field, vec4 height, SurfacePoint s, float relief) {
+vec3 debugViewColor(NoiseField field, vec4 height, SurfacePoint s, float relief, float ao) {
 #if DEBUG_VIEW == DEBUG_VIEW_FBM
   return vec3(field.fbm.x * 0.5 + 0.5);
 #elif DEBUG_VIEW == DEBUG_VIEW_TURBULENCE
@@ -36,6 +36,8 @@ vec3 debugViewColor(NoiseField field, vec4 height, SurfacePoint s, float relief)
   return vec3(s.metallic);
 #elif DEBUG_VIEW == DEBUG_VIEW_RELIEF
   return vec3(relief);
+#elif DEBUG_VIEW == DEBUG_VIEW_AO
+  return vec3(ao); // grey as stored: the caller skips tone mapping and sRGB encoding
 #else
   return vec3(0.0);
 #endif
