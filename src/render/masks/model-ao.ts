@@ -1,24 +1,26 @@
 // The vertex AO of every triangle primitive of one model (one VertexAo each), refined a slice
 // per frame so the page keeps drawing: the slice is sized in triangles, so a small model
 // finishes in a few frames and a 1M-triangle one renders one direction per frame.
+// The whole model occludes: every direction's depth map is drawn once, from all its primitives'
+// vertex arrays (shared AoDepthMap), and every primitive gathers from it.
 
 import type { GpuModel, GpuPrimitive } from '../gpu-model';
 import type { ProgramCache } from '../program-cache';
-import { DEFAULT_AO_DIRECTIONS, VertexAo } from './vertex-ao';
+import { AoDepthMap, DEFAULT_AO_DIRECTIONS, DEFAULT_AO_MAP_SIZE, VertexAo, type AoOccluder } from './vertex-ao';
 
-/** Triangles drawn by the depth passes per frame: three directions of a 65k-triangle mesh. */
+/** Triangles drawn by the depth passes per frame: three directions of a 65k-triangle model. */
 export const AO_TRIANGLES_PER_FRAME = 200_000;
-/** At most this many directions per primitive per frame, however small it is. */
+/** At most this many directions per frame, however small the model is. */
 const MAX_DIRECTIONS_PER_FRAME = 8;
-/** Above this many triangles a primitive gets half the directions (it still finishes). */
+/** Above this many triangles a model gets half the directions (it still finishes). */
 export const DENSE_PRIMITIVE_TRIANGLES = 500_000;
 
-/** Directions for a primitive of `triangles` triangles: fewer for very dense meshes. */
+/** Directions for a model of `triangles` triangles: fewer for very dense meshes. */
 export function aoDirectionsFor(triangles: number): number {
   return triangles > DENSE_PRIMITIVE_TRIANGLES ? DEFAULT_AO_DIRECTIONS / 2 : DEFAULT_AO_DIRECTIONS;
 }
 
-/** Directions of one primitive to render this frame (≥ 1). */
+/** Directions to render per frame for a model of `triangles` triangles (≥ 1). */
 export function aoDirectionsPerFrame(triangles: number): number {
   return Math.max(1, Math.min(MAX_DIRECTIONS_PER_FRAME, Math.floor(AO_TRIANGLES_PER_FRAME / Math.max(1, triangles))));
 }
@@ -31,6 +33,8 @@ export interface VertexAoMap {
 
 export class ModelVertexAo {
   private maps = new Map<GpuPrimitive, VertexAo>();
+  private depthMap: AoDepthMap | null = null;
+  private readonly perFrame: number;
   private readonly started = performance.now();
   /** Milliseconds from construction to the last direction (null while refining). */
   elapsedMs: number | null = null;
@@ -38,11 +42,20 @@ export class ModelVertexAo {
   constructor(gl: WebGL2RenderingContext, model: GpuModel, programs: ProgramCache) {
     // Normalised model space: the model fills the unit sphere (gltf/normalise.ts).
     const bounds = { center: [0, 0, 0], radius: 1 };
-    model.primitives.forEach((prim) => {
-      if (prim.mode !== gl.TRIANGLES || !prim.source.indices.length) return;
-      const ao = new VertexAo(gl, prim.source, bounds, { programs, directions: aoDirectionsFor(prim.triangles) });
-      this.maps.set(prim, ao);
-    });
+    const occluders: AoOccluder[] = model.primitives.map((p) => ({ vao: p.geometry.vao, count: p.geometry.count, mode: p.mode }));
+    const triangles = model.primitives.reduce((n, p) => n + p.triangles, 0);
+    const directions = aoDirectionsFor(triangles);
+    this.perFrame = aoDirectionsPerFrame(triangles);
+    const receivers = model.primitives.filter((p) => p.mode === gl.TRIANGLES && p.source.indices.length > 0);
+    if (receivers.length) this.depthMap = new AoDepthMap(gl, DEFAULT_AO_MAP_SIZE);
+    try {
+      for (const prim of receivers) {
+        this.maps.set(prim, new VertexAo(gl, prim.source, bounds, { programs, directions, occluders, depthMap: this.depthMap! }));
+      }
+    } catch (e) {
+      this.dispose();
+      throw e;
+    }
     if (this.done) this.elapsedMs = 0;
   }
 
@@ -68,18 +81,18 @@ export class ModelVertexAo {
     return total ? done / total : 1;
   }
 
-  /** Renders this frame's slice: the first unfinished primitives, up to the triangle budget. True when all are done. */
+  /**
+   * Renders this frame's slice (aoDirectionsPerFrame directions), every primitive in step, so
+   * each direction's depth map is drawn once. True when all are done.
+   */
   step(): boolean {
-    let budget = AO_TRIANGLES_PER_FRAME;
-    for (const [prim, ao] of this.maps) {
-      if (ao.done) continue;
-      const n = aoDirectionsPerFrame(prim.triangles);
-      ao.step(n);
-      budget -= n * prim.triangles;
-      if (budget <= 0) break;
-    }
+    for (let k = 0; k < this.perFrame && !this.done; k++) for (const ao of this.maps.values()) ao.step(1);
     const done = this.done;
-    if (done && this.elapsedMs === null) this.elapsedMs = performance.now() - this.started;
+    if (done && this.elapsedMs === null) {
+      this.elapsedMs = performance.now() - this.started;
+      this.depthMap?.dispose();
+      this.depthMap = null;
+    }
     return done;
   }
 
@@ -91,5 +104,7 @@ export class ModelVertexAo {
   dispose(): void {
     for (const ao of this.maps.values()) ao.dispose();
     this.maps.clear();
+    this.depthMap?.dispose();
+    this.depthMap = null;
   }
 }

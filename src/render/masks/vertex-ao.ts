@@ -12,6 +12,8 @@
 // Directions: a Fibonacci sphere, visited in a stride order (progressiveOrder) so the running
 // mean is fair early; each contributes (w·visible, w) with w = max(n·d, 0): cosine-weighted.
 // The result lives in `texture` (shaders/masks/vertex-ao.glsl reads it by gl_VertexID).
+// Occluders: by default the primitive itself; a model's primitives can share one AoDepthMap and
+// the whole model as occluders (model-ao.ts), so each direction's depth map is drawn once.
 //
 // Context loss: nothing is restored here; the owner builds a new VertexAo on the new context.
 
@@ -50,6 +52,14 @@ export interface VertexAoMesh {
   indices: Uint32Array;
 }
 
+/** Something drawn into the depth maps: a vertex array with positions at location 0, indexed (u32). */
+export interface AoOccluder {
+  vao: WebGLVertexArrayObject;
+  count: number;
+  /** gl.TRIANGLES or gl.TRIANGLE_STRIP. */
+  mode: number;
+}
+
 export interface VertexAoOptions {
   directions?: number;
   mapSize?: number;
@@ -57,6 +67,86 @@ export interface VertexAoOptions {
   maxDistance?: number;
   /** Program cache to share (the renderer's); otherwise the instance compiles its own. */
   programs?: ProgramCache;
+  /**
+   * What occludes (the whole model), drawn into `depthMap`; both must be given together, and every
+   * VertexAo sharing the map must use the same bounds, directions and map size. Default: the
+   * primitive alone, into a depth map of its own.
+   */
+  occluders?: readonly AoOccluder[];
+  depthMap?: AoDepthMap;
+}
+
+/**
+ * One direction's orthographic depth map, shareable by the primitives of a model: it remembers
+ * which direction it holds, so primitives refined in step draw it once per direction.
+ */
+export class AoDepthMap {
+  readonly texture: WebGLTexture;
+  private readonly framebuffer: WebGLFramebuffer;
+  /** Direction index the map holds (−1: none). */
+  private holds = -1;
+
+  constructor(
+    private gl: WebGL2RenderingContext,
+    readonly size: number,
+  ) {
+    this.texture = gl.createTexture()!;
+    gl.bindTexture(gl.TEXTURE_2D, this.texture);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT32F, size, size);
+    nearestSampling(gl);
+    this.framebuffer = attach(gl, gl.DEPTH_ATTACHMENT, this.texture);
+  }
+
+  /** Draws the occluders seen through `viewProjection` unless the map already holds direction `index`. */
+  render(index: number, viewProjection: mat4, occluders: readonly AoOccluder[], program: Program): void {
+    if (this.holds === index) return;
+    this.holds = index;
+    const gl = this.gl;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.framebuffer);
+    gl.viewport(0, 0, this.size, this.size);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.CULL_FACE); // both faces: open meshes and back faces occlude too
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LESS);
+    gl.depthMask(true);
+    gl.clearDepth(1);
+    gl.clear(gl.DEPTH_BUFFER_BIT);
+    gl.useProgram(program.handle);
+    gl.uniformMatrix4fv(program.location('u_lightViewProjection'), false, viewProjection);
+    for (const o of occluders) {
+      gl.bindVertexArray(o.vao);
+      gl.drawElements(o.mode, o.count, gl.UNSIGNED_INT, 0);
+    }
+    gl.bindVertexArray(null);
+  }
+
+  dispose(): void {
+    this.gl.deleteFramebuffer(this.framebuffer);
+    this.gl.deleteTexture(this.texture);
+  }
+}
+
+function nearestSampling(gl: WebGL2RenderingContext): void {
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+  gl.bindTexture(gl.TEXTURE_2D, null);
+}
+
+/** A framebuffer with `texture` as its one attachment; throws when incomplete. Restores the binding. */
+function attach(gl: WebGL2RenderingContext, attachment: number, texture: WebGLTexture): WebGLFramebuffer {
+  const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
+  const fbo = gl.createFramebuffer()!;
+  gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+  gl.framebufferTexture2D(gl.FRAMEBUFFER, attachment, gl.TEXTURE_2D, texture, 0);
+  const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, previous);
+  if (status !== gl.FRAMEBUFFER_COMPLETE) {
+    gl.deleteFramebuffer(fbo);
+    throw new Error(`vertex AO target incomplete (0x${status.toString(16)})`);
+  }
+  return fbo;
 }
 
 /** Width of the per-vertex layout: texel i at (i % width, i / width), about square. */
@@ -73,8 +163,11 @@ export class VertexAo {
   /** Per vertex (r, g) = (Σ w·visible, Σ w); AO = r / g, 1 before any direction. */
   readonly texture: WebGLTexture;
   private accumulation: WebGLFramebuffer;
-  private depthTexture: WebGLTexture | null;
-  private depthTarget: WebGLFramebuffer | null;
+  /** The depth map: shared (options.depthMap) or own (ownDepthMap, freed when done). */
+  private depthMap: AoDepthMap | null;
+  private ownDepthMap: AoDepthMap | null = null;
+  private occluders: readonly AoOccluder[];
+  /** Positions and normals for the gather pass (and the indices when the primitive is its own occluder). */
   private geometry: Geometry | null;
   private ownPrograms: ProgramCache | null = null;
   private programs: ProgramCache;
@@ -111,26 +204,32 @@ export class VertexAo {
     if (options.programs) this.programs = options.programs;
     else this.programs = this.ownPrograms = new ProgramCache(gl, SHADER_SOURCES);
 
-    this.texture = this.floatTexture(format, this.width, this.height);
-    this.accumulation = this.target(gl.COLOR_ATTACHMENT0, this.texture);
+    if (!!options.occluders !== !!options.depthMap) throw new Error('VertexAo: occluders and depthMap go together');
+    if (options.depthMap && options.depthMap.size !== this.mapSize) throw new Error('VertexAo: the shared depth map has another size');
+
+    this.texture = gl.createTexture()!;
+    gl.bindTexture(gl.TEXTURE_2D, this.texture);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, format, this.width, this.height);
+    nearestSampling(gl);
+    this.accumulation = attach(gl, gl.COLOR_ATTACHMENT0, this.texture);
     this.restoring(() => {
       gl.bindFramebuffer(gl.FRAMEBUFFER, this.accumulation);
       gl.clearColor(0, 0, 0, 0);
       gl.clear(gl.COLOR_BUFFER_BIT);
     });
-    this.depthTexture = gl.createTexture()!;
-    gl.bindTexture(gl.TEXTURE_2D, this.depthTexture);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.DEPTH_COMPONENT32F, this.mapSize, this.mapSize);
-    this.nearest();
-    this.depthTarget = this.target(gl.DEPTH_ATTACHMENT, this.depthTexture);
-    this.geometry = createGeometry(
-      gl,
-      [
-        { location: 0, size: 3, data: mesh.positions },
-        { location: 1, size: 3, data: mesh.normals },
-      ],
-      mesh.indices,
-    );
+    const attributes = [
+      { location: 0, size: 3, data: mesh.positions },
+      { location: 1, size: 3, data: mesh.normals },
+    ];
+    if (options.occluders && options.depthMap) {
+      this.geometry = createGeometry(gl, attributes, new Uint32Array(0));
+      this.occluders = options.occluders;
+      this.depthMap = options.depthMap;
+    } else {
+      this.geometry = createGeometry(gl, attributes, mesh.indices);
+      this.occluders = [{ vao: this.geometry.vao, count: this.geometry.count, mode: gl.TRIANGLES }];
+      this.depthMap = this.ownDepthMap = new AoDepthMap(gl, this.mapSize);
+    }
   }
 
   /** Fraction of the directions done, 0 … 1. */
@@ -188,21 +287,8 @@ export class VertexAo {
     directionalOrtho(this.viewProjection, d, this.center, this.fitRadius);
     const texelSize = (2 * this.fitRadius) / this.mapSize; // model units per map texel
     const depthRange = 2 * this.fitRadius; // model units per depth unit
-
-    // Depth pass: both faces, so open meshes and back faces occlude too.
-    gl.bindFramebuffer(gl.FRAMEBUFFER, this.depthTarget);
-    gl.viewport(0, 0, this.mapSize, this.mapSize);
-    gl.disable(gl.BLEND);
-    gl.disable(gl.CULL_FACE);
-    gl.enable(gl.DEPTH_TEST);
-    gl.depthFunc(gl.LESS);
-    gl.depthMask(true);
-    gl.clearDepth(1);
-    gl.clear(gl.DEPTH_BUFFER_BIT);
-    gl.useProgram(depth.handle);
-    gl.uniformMatrix4fv(depth.location('u_lightViewProjection'), false, this.viewProjection);
-    gl.bindVertexArray(this.geometry!.vao);
-    gl.drawElements(gl.TRIANGLES, this.geometry!.count, gl.UNSIGNED_INT, 0);
+    const depthMap = this.depthMap!;
+    depthMap.render(index, this.viewProjection, this.occluders, depth);
 
     // Gather pass: one point per vertex, summed.
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.accumulation);
@@ -213,7 +299,7 @@ export class VertexAo {
     gl.blendFunc(gl.ONE, gl.ONE);
     gl.useProgram(gather.handle);
     gl.activeTexture(gl.TEXTURE0 + DEPTH_MAP_UNIT);
-    gl.bindTexture(gl.TEXTURE_2D, this.depthTexture);
+    gl.bindTexture(gl.TEXTURE_2D, depthMap.texture);
     gl.uniform1i(gather.location('u_depthMap'), DEPTH_MAP_UNIT);
     gl.uniform2i(gather.location('u_targetSize'), this.width, this.height);
     gl.uniformMatrix4fv(gather.location('u_lightViewProjection'), false, this.viewProjection);
@@ -221,6 +307,7 @@ export class VertexAo {
     gl.uniform1f(gather.location('u_normalOffset'), NORMAL_OFFSET_TEXELS * texelSize);
     gl.uniform1f(gather.location('u_depthBias'), (DEPTH_BIAS_TEXELS * texelSize) / depthRange);
     gl.uniform1f(gather.location('u_maxGap'), (this.maxDistance * this.radius) / depthRange);
+    gl.bindVertexArray(this.geometry!.vao);
     gl.drawArrays(gl.POINTS, 0, this.vertices);
     gl.bindTexture(gl.TEXTURE_2D, null); // the next depth pass writes it
     gl.bindVertexArray(null);
@@ -233,45 +320,14 @@ export class VertexAo {
     return p;
   }
 
-  /** The depth map and mesh buffers are only needed while refining. */
+  /** The mesh buffers and an own depth map are only needed while refining (a shared map is its owner's). */
   private releaseWorkingSet(): void {
-    const gl = this.gl;
-    if (this.geometry) deleteGeometry(gl, this.geometry);
-    if (this.depthTarget) gl.deleteFramebuffer(this.depthTarget);
-    if (this.depthTexture) gl.deleteTexture(this.depthTexture);
+    if (this.geometry) deleteGeometry(this.gl, this.geometry);
+    this.ownDepthMap?.dispose();
     this.geometry = null;
-    this.depthTarget = null;
-    this.depthTexture = null;
-  }
-
-  private floatTexture(format: number, width: number, height: number): WebGLTexture {
-    const gl = this.gl;
-    const tex = gl.createTexture()!;
-    gl.bindTexture(gl.TEXTURE_2D, tex);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, format, width, height);
-    this.nearest();
-    return tex;
-  }
-
-  private nearest(): void {
-    const gl = this.gl;
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    gl.bindTexture(gl.TEXTURE_2D, null);
-  }
-
-  private target(attachment: number, texture: WebGLTexture): WebGLFramebuffer {
-    const gl = this.gl;
-    const fbo = gl.createFramebuffer()!;
-    this.restoring(() => {
-      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, attachment, gl.TEXTURE_2D, texture, 0);
-      const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
-      if (status !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`vertex AO target incomplete (0x${status.toString(16)})`);
-    });
-    return fbo;
+    this.ownDepthMap = null;
+    this.depthMap = null;
+    this.occluders = [];
   }
 
   /** Runs `draw` and puts back the framebuffer binding, viewport and clear colour. */

@@ -12,7 +12,12 @@ precision highp float;
 #endif
 #endif
 
+#ifdef HAS_VERTEX_AO
 #include "masks/vertex-ao.glsl"
+// The primitive's AO map (render/masks/vertex-ao.ts) and its row width in texels.
+uniform highp sampler2D u_vertexAoMap;
+uniform int u_vertexAoWidth;
+#endif
 
 #ifdef WATER_SURFACE
 // (height, normal) per grid vertex, from the water height pass (entry/water-height.frag.glsl).
@@ -86,7 +91,7 @@ void main() {
   v_color = a_color;
 #endif
 #ifdef HAS_VERTEX_AO
-  v_ao = vertexAo();
+  v_ao = vertexAo(u_vertexAoMap, u_vertexAoWidth, gl_VertexID);
 #endif
   gl_Position = u_viewProjection * world;
 }

@@ -17,6 +17,8 @@ const ENGINE_UNIFORMS = new Set([
   'u_environmentSpecular', 'u_environmentMaxLod', 'u_brdfLut', 'u_environmentSh', 'u_environmentRotation',
   'u_face', 'u_size', 'u_source', 'u_sourceSize', 'u_levelRoughness', 'u_sampleCount', 'u_lod',
   'u_inverseViewProjection', 'u_viewport', 'u_backgroundLod',
+  // the vertex AO (render/masks/): its map in the mesh, its depth and gather passes
+  'u_vertexAoMap', 'u_vertexAoWidth', 'u_lightViewProjection', 'u_targetSize', 'u_direction', 'u_depthMap', 'u_normalOffset', 'u_depthBias', 'u_maxGap',
 ]);
 
 function declaredUniforms(code: string): Set<string> {
