@@ -80,6 +80,8 @@ export class App {
   private images: (ImageBitmap | null)[] = [];
   private asset: Asset | null = null;
   private scheduled = 0;
+  /** Whether the next animation frame draws the scene (requestRender), or only refines the AO. */
+  private drawWanted = false;
   private visible = true;
   private onScreen = true;
   private lost = false;
@@ -220,6 +222,12 @@ export class App {
   }
 
   requestRender(): void {
+    this.drawWanted = true;
+    this.schedule();
+  }
+
+  /** Asks for an animation frame: a draw (requestRender) or an AO slice. */
+  private schedule(): void {
     if (this.scheduled || this.lost) return;
     if (!this.visible || !this.onScreen) return; // resumed by the visibility watchers
     this.scheduled = requestAnimationFrame((t) => this.frame(t));
@@ -236,6 +244,15 @@ export class App {
 
   private frame(time: number): void {
     this.scheduled = 0;
+    // The AO refines in its own ticks; the scene is redrawn only when asked for, and once the
+    // AO is done (so a refining page costs the AO slices, not a full frame each).
+    const wasRefining = this.vertexAo !== null && !this.vertexAo.done;
+    const refining = this.refineVertexAo();
+    if (!this.drawWanted && !(wasRefining && !refining)) {
+      if (refining) this.schedule();
+      return;
+    }
+    this.drawWanted = false;
     const dt = this.lastTime ? Math.min(0.1, (time - this.lastTime) / 1000) : 0;
     this.lastTime = time;
     const params = this.store.peek();
@@ -243,10 +260,12 @@ export class App {
     const animated = isAnimated(params);
     if (spin !== 0 && dt > 0) this.camera.rotate(spin * dt, 0);
     if (animated) this.time += dt * num(params, 'timeSpeed');
-    const refining = this.refineVertexAo(); // before the draw, so the frame shows it
     this.drawNow();
-    if (spin !== 0 || animated || refining) this.requestRender();
-    else this.lastTime = 0;
+    if (spin !== 0 || animated) this.requestRender();
+    else {
+      this.lastTime = 0;
+      if (refining) this.schedule();
+    }
   }
 
   /** Draws one frame synchronously into the canvas. */

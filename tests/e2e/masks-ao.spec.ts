@@ -121,12 +121,24 @@ test('sphere: nothing occludes a convex object, AO ≥ 0.95 everywhere on it', a
   }
 });
 
-test('the AO is refined over several frames, then the page is idle: no more frames', async ({ page }) => {
+test('the page keeps drawing while the AO refines, and the AO view updates when it is done', async ({ page }) => {
+  // The staircase (38k triangles) takes a few seconds of AO slices: enough to interact meanwhile.
+  await boot(page, 'model=staircase&debugView=ao');
+  expect(await page.evaluate(() => window.patina.info().aoProgress)).toBeLessThan(1);
+  const f0 = await page.evaluate(() => window.patina.info().framesDrawn);
+  await page.evaluate(() => window.patina.camera({ yaw: 30 }));
+  await expect.poll(() => page.evaluate(() => window.patina.info().framesDrawn)).toBeGreaterThan(f0);
+  const during = await page.evaluate(() => window.patina.info());
+  expect(during.aoProgress, 'the camera move was drawn while the AO was still refining').toBeLessThan(1);
+  expect(during.pending).toBe(true);
+  const { framesDrawn } = await waitForAo(page);
+  expect(framesDrawn, 'a last frame shows the finished AO').toBeGreaterThan(during.framesDrawn);
+});
+
+test('once the AO is done the page is idle: no more frames', async ({ page }) => {
   await page.clock.install(); // runFor below fires what the time would
   await boot(page, 'model=bowl&debugView=ao');
   const { framesDrawn } = await waitForAo(page);
-  // 32 directions at 8 per frame: the refinement took frames of its own.
-  expect(framesDrawn).toBeGreaterThanOrEqual(4);
   await page.clock.runFor(2000);
   expect(await page.evaluate(() => window.patina.info().framesDrawn)).toBe(framesDrawn);
   expect(await page.evaluate(() => window.patina.info().pending)).toBe(false);

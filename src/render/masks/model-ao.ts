@@ -83,10 +83,14 @@ export class ModelVertexAo {
 
   /**
    * Renders this frame's slice (aoDirectionsPerFrame directions), every primitive in step, so
-   * each direction's depth map is drawn once. True when all are done.
+   * each direction's depth map is drawn once, and waits for the GPU to finish it. True when all are done.
    */
   step(): boolean {
     for (let k = 0; k < this.perFrame && !this.done; k++) for (const ao of this.maps.values()) ao.step(1);
+    // The slice is finished on the GPU before the next one (and elapsedMs counts GPU time).
+    let last: VertexAo | undefined;
+    for (const ao of this.maps.values()) last = ao;
+    last?.waitForGpu();
     const done = this.done;
     if (done && this.elapsedMs === null) {
       this.elapsedMs = performance.now() - this.started;

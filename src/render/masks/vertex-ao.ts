@@ -257,6 +257,20 @@ export class VertexAo {
     return this.done;
   }
 
+  /**
+   * Waits until the GPU has run the passes issued so far (a one-texel read-back). Slices that
+   * draw nothing on screen are not throttled by the display, so without this the commands of
+   * many slices queue up ahead of the GPU and a frame the user asks for waits behind them.
+   */
+  waitForGpu(): void {
+    const gl = this.gl;
+    const texel = new Float32Array(4);
+    this.restoring(() => {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.accumulation);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.FLOAT, texel);
+    });
+  }
+
   /** AO per vertex, 1 open … 0 occluded (tests; a GPU read-back, not for every frame). */
   readBack(): Float32Array {
     const gl = this.gl;
