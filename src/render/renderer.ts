@@ -16,7 +16,7 @@ import { variantKey } from './include';
 import { ALPHA_MODES, ENUM_CONSTANTS } from './enum-defines';
 import type { StudyScene } from './water-scene';
 import type { Environment } from './environment/environment';
-import type { ModelVertexAo, VertexAoMap } from './masks/model-ao';
+import { shadingReadsVertexAo, type ModelVertexAo, type VertexAoMap } from './masks/model-ao';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
@@ -47,7 +47,8 @@ export interface Frame {
   scene: StudyScene | null;
   /** The environment light (image-based light, background), or null under environment=none. */
   environment: Environment | null;
-  /** The model's per-vertex AO maps (render/masks), bound per primitive under HAS_VERTEX_AO; absent: none. */
+  /** The model's per-vertex AO maps (render/masks), bound per primitive under HAS_VERTEX_AO when the
+   *  shading reads them (shadingReadsVertexAo); absent: none. */
   vertexAo?: ModelVertexAo | null;
   /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
   transparent: boolean;
@@ -140,6 +141,7 @@ export class Renderer {
     const b = model?.asset.bounds;
     // A model collapsed to a point was only centred, not scaled (gltf/normalise.ts).
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
+    if (!shadingReadsVertexAo(params)) vertexAo = null;
     return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, vertexAo, uploaded: new Set(), shaderError: null };
   }
 

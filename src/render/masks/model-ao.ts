@@ -4,6 +4,7 @@
 // The whole model occludes: every direction's depth map is drawn once, from all its primitives'
 // vertex arrays (shared AoDepthMap), and every primitive gathers from it.
 
+import type { Params } from '../../params/schema';
 import type { GpuModel, GpuPrimitive } from '../gpu-model';
 import type { ProgramCache } from '../program-cache';
 import { AoDepthMap, DEFAULT_AO_DIRECTIONS, DEFAULT_AO_MAP_SIZE, VertexAo, type AoOccluder } from './vertex-ao';
@@ -23,6 +24,15 @@ export function aoDirectionsFor(triangles: number): number {
 /** Directions to render per frame for a model of `triangles` triangles (≥ 1). */
 export function aoDirectionsPerFrame(triangles: number): number {
   return Math.max(1, Math.min(MAX_DIRECTIONS_PER_FRAME, Math.floor(AO_TRIANGLES_PER_FRAME / Math.max(1, triangles))));
+}
+
+/**
+ * Whether this frame's shading reads the vertex AO: only then do the mesh variants get
+ * HAS_VERTEX_AO (a texel fetch per vertex and a varying: +2–6 % per frame measured on a 65k sphere),
+ * so a frame that does not use it costs nothing. Masks that use AO add their test here.
+ */
+export function shadingReadsVertexAo(params: Readonly<Params>): boolean {
+  return params.debugView === 'ao';
 }
 
 /** What the mesh program needs of a primitive's AO. */

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { AO_TRIANGLES_PER_FRAME, DENSE_PRIMITIVE_TRIANGLES, aoDirectionsFor, aoDirectionsPerFrame } from '../../../../src/render/masks/model-ao';
+import { AO_TRIANGLES_PER_FRAME, DENSE_PRIMITIVE_TRIANGLES, aoDirectionsFor, aoDirectionsPerFrame, shadingReadsVertexAo } from '../../../../src/render/masks/model-ao';
+import { defaults } from '../../../../src/params/schema';
 import { DEFAULT_AO_DIRECTIONS, aoMapWidth } from '../../../../src/render/masks/vertex-ao';
 
 describe('the vertex AO budget', () => {
@@ -26,5 +27,13 @@ describe('aoMapWidth', () => {
       expect(w * h).toBeGreaterThanOrEqual(n);
       expect(Math.abs(w - h)).toBeLessThanOrEqual(1);
     }
+  });
+});
+
+describe('shadingReadsVertexAo', () => {
+  it('is true for the AO view only, so the default shading compiles no AO fetch', () => {
+    expect(shadingReadsVertexAo({ ...defaults(), debugView: 'ao' })).toBe(true);
+    expect(shadingReadsVertexAo(defaults())).toBe(false);
+    expect(shadingReadsVertexAo({ ...defaults(), debugView: 'normal' })).toBe(false);
   });
 });
