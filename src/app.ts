@@ -18,6 +18,8 @@ import { num, type Params } from './params/schema';
 import type { Asset } from './gltf/asset';
 import { loadModel, type ModelFiles, type ModelSource } from './gltf/load';
 import { readPixelsToPng } from './render/screenshot';
+import { ModelMaskData } from './render/model-mask-data';
+import type { MeshMaskStatus } from './render/mesh-masks';
 
 export type AppState = 'loading' | 'ready' | 'error';
 
@@ -42,7 +44,13 @@ export interface AppInfo {
   environmentBuildMs: number | null;
   /** Milliseconds the floor's last contact-shadow bake took (null: none baked). */
   floorBakeMs: number | null;
-  /** Work still under way: a frame scheduled, a model loading, or the validator checking one. Tests wait for false. */
+  /** The model's per-vertex ambient occlusion, fraction of its directions done (0 without a model). */
+  aoProgress: number;
+  /** Milliseconds from the model (or the restored context) being ready to its AO being done; null until done. */
+  aoMs: number | null;
+  /** The placement masks' mesh analysis: state, progress, analysisMs, error. */
+  masks: Readonly<MeshMaskStatus>;
+  /** Work still under way: a frame scheduled, a model loading, the validator checking one, or the AO refining. Tests wait for false. */
   pending: boolean;
 }
 
@@ -73,9 +81,13 @@ export class App {
   private renderer: Renderer;
   private controls: OrbitControls;
   private gpuModel: GpuModel | null = null;
+  /** The placement masks' per-model data (mesh analysis, vertex AO), computed when first drawn. */
+  private maskData: ModelMaskData;
   private images: (ImageBitmap | null)[] = [];
   private asset: Asset | null = null;
   private scheduled = 0;
+  /** Whether the next animation frame draws the scene (requestRender), or only refines the AO. */
+  private drawWanted = false;
   private visible = true;
   private onScreen = true;
   private lost = false;
@@ -108,6 +120,14 @@ export class App {
   ) {
     this.gl = createContext(canvas, { antialias: options.antialias, alpha: options.alpha ?? false });
     this.renderer = new Renderer(this.gl, { extraDefines: options.extraDefines });
+    this.maskData = new ModelMaskData(this.gl, {
+      programs: () => this.renderer.programs,
+      onChange: () => this.requestRender(),
+      warn: (message) => {
+        this.asset?.warnings.push(message);
+        this.options.onWarnings?.(this.warnings);
+      },
+    });
     this.controls = new OrbitControls(canvas, this.camera, { zoom: options.zoom, onChange: () => this.requestRender() });
     this.disposers.push(
       store.subscribe((changed) => {
@@ -143,6 +163,7 @@ export class App {
         if (this.lost) throw new Error('the WebGL context is lost; the model will be shown when it is restored');
         const next = new GpuModel(this.gl, asset, images);
         this.renderer.warmUp(next, this.store.peek(), this.environmentFor(this.store.peek()));
+        this.maskData.setModel(next, next.asset === this.gpuModel?.asset);
         this.gpuModel?.dispose();
         this.gpuModel = next;
         this.asset = asset;
@@ -190,6 +211,12 @@ export class App {
   }
 
   requestRender(): void {
+    this.drawWanted = true;
+    this.schedule();
+  }
+
+  /** Asks for an animation frame: a draw (requestRender) or an AO slice. */
+  private schedule(): void {
     if (this.scheduled || this.lost) return;
     if (!this.visible || !this.onScreen) return; // resumed by the visibility watchers
     this.scheduled = requestAnimationFrame((t) => this.frame(t));
@@ -206,6 +233,16 @@ export class App {
 
   private frame(time: number): void {
     this.scheduled = 0;
+    // The AO refines in its own ticks; the scene is redrawn only when asked for, and once the
+    // AO is done (so a refining page costs the AO slices, not a full frame each).
+    const ao = this.maskData.vertexAo;
+    const wasRefining = ao !== null && !ao.done;
+    const refining = this.maskData.refine();
+    if (!this.drawWanted && !(wasRefining && !refining)) {
+      if (refining) this.schedule();
+      return;
+    }
+    this.drawWanted = false;
     const dt = this.lastTime ? Math.min(0.1, (time - this.lastTime) / 1000) : 0;
     this.lastTime = time;
     const params = this.store.peek();
@@ -215,7 +252,11 @@ export class App {
     if (animated) this.time += dt * num(params, 'timeSpeed');
     this.drawNow();
     if (spin !== 0 || animated) this.requestRender();
-    else this.lastTime = 0;
+    else {
+      this.lastTime = 0;
+      // Still refining, or the frame just drawn asked for an AO (ModelMaskData.need).
+      if (this.maskData.vertexAo && !this.maskData.vertexAo.done) this.schedule();
+    }
   }
 
   /** Draws one frame synchronously into the canvas. */
@@ -264,7 +305,8 @@ export class App {
     if (params.study === 'water') scene = this.water ??= new WaterScene(this.gl, this.renderer.programs);
     const environment = this.environmentFor(params);
     const floor = params.floor ? (this.floor ??= new Floor(this.gl, this.renderer.programs)) : null;
-    return { model: this.gpuModel, camera: this.camera, params, time: this.time, scene, environment, floor, transparent: this.options.alpha ?? false, width, height };
+    this.maskData.need(params);
+    return { model: this.gpuModel, vertexAo: this.maskData.vertexAo, camera: this.camera, params, time: this.time, scene, environment, floor, transparent: this.options.alpha ?? false, width, height };
   }
 
   private environmentFor(params: Readonly<Params>): Environment | null {
@@ -308,7 +350,8 @@ export class App {
       contextLost: this.lost,
       environmentBuildMs: this.environment?.buildMs ?? null,
       floorBakeMs: this.floor?.bakeMs ?? null,
-      pending: this.scheduled !== 0 || this.busy > 0,
+      ...this.maskData.info(),
+      pending: this.scheduled !== 0 || this.busy > 0 || this.maskData.busy,
     };
   }
 
@@ -360,6 +403,7 @@ export class App {
       if (this.scheduled) cancelAnimationFrame(this.scheduled);
       this.scheduled = 0;
       this.gpuModel = null; // its GL handles died with the context
+      this.maskData.contextLost();
       this.water = null;
       this.environment = null;
       this.floor = null;
@@ -368,7 +412,10 @@ export class App {
       this.lost = false;
       // Every GL object died with the context; the next frame's description rebuilds the rest.
       this.renderer = new Renderer(this.gl, { extraDefines: this.options.extraDefines });
-      if (this.asset) this.gpuModel = new GpuModel(this.gl, this.asset, this.images);
+      if (this.asset) {
+        this.gpuModel = new GpuModel(this.gl, this.asset, this.images);
+        this.maskData.setModel(this.gpuModel, true); // the analysis is cached; the AO is recomputed
+      }
       this.requestRender();
     };
     this.canvas.addEventListener('webglcontextlost', onLost);
@@ -383,6 +430,7 @@ export class App {
     if (this.scheduled) cancelAnimationFrame(this.scheduled);
     for (const d of this.disposers) d();
     this.controls.dispose();
+    this.maskData.dispose();
     this.gpuModel?.dispose();
     this.water?.dispose();
     this.environment?.dispose();

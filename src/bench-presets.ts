@@ -3,12 +3,12 @@
 import type { Params } from './params/schema';
 import type { Defines } from './render/program-cache';
 
-/** The contract's four (v1.1 adds studio), plus Patina's own `water` (the 512 × 512 animated grid of the water study). */
+/** The contract's four (v1.1 adds studio), plus Patina's own `water` (the 512 × 512 animated grid of the water study) and `masks`. */
 /** Grid of the water bench preset (?waterRes= overrides it, for scaling runs). */
 // From the page URL, so only a cast here: store.set checks it against the schema and the bench refuses a bad one.
 const BENCH_WATER_RESOLUTION = (new URLSearchParams(location.search).get('waterRes') ?? '512') as Params['waterResolution'];
 
-export type BenchPreset = 'flat' | 'pbr' | 'corrosion' | 'water' | 'studio';
+export type BenchPreset = 'flat' | 'pbr' | 'corrosion' | 'masks' | 'water' | 'studio';
 
 /** The contract's plain metal: albedo 0.9 linear ≈ sRGB #f3f3f3, metallic 1, roughness 0.35. */
 const CONTRACT_METAL: Partial<Params> = {
@@ -59,11 +59,16 @@ export function benchPresetParams(preset: BenchPreset): Partial<Params> {
         roughnessContrast: 0.5,
         roughnessBias: 0.5,
       };
+    case 'masks':
+      // Patina's own: `corrosion` with a placement mask on each of its layers (pits in the
+      // cavities, the dirt facing up, the worn roughness on the edges), the mask data computed
+      // before the first timed frame. Its ratio to `corrosion` in one run is the masks' cost.
+      return { ...benchPresetParams('corrosion'), bumpMask: 'cavity', dirtMask: 'up', roughnessMask: 'edge' };
     case 'water':
       // play: false — the page's own clock stands still; renderFrames() advances t by 1/60 per frame.
       return { materialOverride: true, metallic: 0, roughness: 0.08, study: 'water', waterResolution: BENCH_WATER_RESOLUTION, octaves: 4, frequency: 3, play: false };
     default:
-      throw new Error(`unknown bench preset "${String(preset)}" (flat, pbr, corrosion, studio or water)`);
+      throw new Error(`unknown bench preset "${String(preset)}" (flat, pbr, corrosion, masks, studio or water)`);
   }
 }
 

@@ -41,6 +41,8 @@ export function startBench(url: URL): void {
       extraDefines: benchPresetDefines(preset),
     });
     await app.load(model);
+    app.drawNow(); // asks for the mask data the preset draws (masks): wait until it is there
+    while (app.info().pending) await new Promise((resolve) => setTimeout(resolve, 20));
     app.drawNow();
     app.gl.readPixels(0, 0, 1, 1, app.gl.RGBA, app.gl.UNSIGNED_BYTE, pixel);
   })();

@@ -43,32 +43,32 @@ export const LAYER_MASK_PARAMS = [
 export const PLACEMENT_PARAMS = [
   {
     id: 'maskEdgeWidth', group: G, label: 'Edge width (R)', type: 'number', default: 0.02, min: 0.002, max: 0.05, step: 0.001,
-    uniform: 'u_maskEdgeWidth', proceduralOnly: true,
+    uniform: 'u_maskEdgeWidth',
     doc: 'How far from a sharp convex edge (a dihedral angle above 30°, as Blender’s auto-smooth) the edge mask reaches, and likewise the cavity mask from a concave crease, in units of the bounding radius R. 0.02 is a worn paint chip on a box; the thesis could not place wear at all.',
   },
   {
-    id: 'maskCurvature', group: G, label: 'Rounded-edge curvature (R·H)', type: 'number', default: 3, min: 0.5, max: 20, step: 0.1,
-    uniform: 'u_maskCurvature', proceduralOnly: true,
-    doc: 'Smooth meshes have no sharp edges, only curvature: the edge mask also takes convex places whose mean curvature H times R exceeds this (fully at twice it), and the cavity mask concave ones. A sphere has R·H = 1 everywhere, so it never counts; a fillet of radius 0.1 R has 5.',
+    id: 'maskCurvature', group: G, label: 'Rounded-edge curvature (R·H)', type: 'number', default: 1.2, min: 0.3, max: 10, step: 0.05,
+    uniform: 'u_maskCurvature',
+    doc: 'Smooth meshes have no sharp edges, only curvature: the edge mask also takes convex places whose mean curvature H times R exceeds this (fully at twice it), and the cavity mask concave ones from half of it (dirt settles in gentler hollows than wear finds edges). A sphere has R·H = 1 everywhere, so with the default it is never an edge; the rounded cube’s fillets have about 2, a bowl’s inside about −1.',
   },
   {
     id: 'maskBreakup', group: G, label: 'Break-up', type: 'number', default: 0.6, min: 0, max: 2, step: 0.05,
-    uniform: 'u_maskBreakup', proceduralOnly: true,
+    uniform: 'u_maskBreakup',
     doc: 'Adds the layers’ own fBm to every mask before its level curve, so mask borders are ragged like real wear rather than smooth bands. 0 gives the smooth mask.',
   },
   {
     id: 'maskLevel', group: G, label: 'Level', type: 'number', default: 0.5, min: 0, max: 1, step: 0.01,
-    uniform: 'u_maskLevel', proceduralOnly: true,
+    uniform: 'u_maskLevel',
     doc: 'Grows (higher) or shrinks (lower) every mask: the wear level of Substance Painter’s edge-wear generator. 0.5 leaves the mask as computed.',
   },
   {
     id: 'maskContrast', group: G, label: 'Contrast', type: 'number', default: 2, min: 0.5, max: 10, step: 0.1,
-    uniform: 'u_maskContrast', proceduralOnly: true,
+    uniform: 'u_maskContrast',
     doc: 'How sharp the transition from masked to unmasked is, after the break-up. 1 keeps the mask’s own gradient.',
   },
   {
     id: 'maskUp', group: G, label: 'Up direction', type: 'vec3', default: [0, 1, 0], min: -1, max: 1, step: 0.01,
-    uniform: 'u_maskUp', proceduralOnly: true,
+    uniform: 'u_maskUp',
     doc: 'The direction dust falls from, in world space: the up mask is high where the surface faces it, times the ambient occlusion, so tops under an overhang get none.',
   },
   {
@@ -82,7 +82,7 @@ export const PLACEMENT_PARAMS = [
   },
   {
     id: 'maskHeightRange', group: G, label: 'Height band', type: 'number', default: 0.3, min: 0.02, max: 1, step: 0.01,
-    uniform: 'u_maskHeightRange', proceduralOnly: true,
+    uniform: 'u_maskHeightRange',
     doc: 'How far up (or down) the height mask reaches, as a fraction of the model’s height.',
   },
 ] as const satisfies readonly ParamDef[];

@@ -54,7 +54,7 @@ function thresholdSweep(
 }
 
 /** Our own looks, lit by the studio environment (the default); every other preset is a thesis figure or study. */
-const STUDIO_LOOKS: ReadonlySet<string> = new Set([
+export const STUDIO_LOOKS: ReadonlySet<string> = new Set([
   'default', 'weathered-bronze', 'painted-steel-chipped', 'dusty-vase', 'robot-edge-worn', 'cube-paint-worn', 'bowl-grime',
 ]);
 

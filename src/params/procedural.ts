@@ -246,6 +246,7 @@ const TEACHING = [
       { value: 'roughness', label: 'Roughness after layers' },
       { value: 'metallic', label: 'Metallic after layers' },
       { value: 'relief', label: 'Relief colour mask' },
+      { value: 'ao', label: 'Ambient occlusion (per vertex)' },
       { value: 'curvature', label: 'Curvature R·H (grey 0.5 = flat)' },
       { value: 'mask-edge', label: 'Mask: edges' },
       { value: 'mask-cavity', label: 'Mask: cavities' },
@@ -258,7 +259,7 @@ const TEACHING = [
       { value: 'mask-bump', label: 'Final mask: bump' },
       { value: 'mask-relief', label: 'Final mask: relief colour' },
     ],
-    doc: 'Shows one stage of the pipeline instead of the lit image: the raw noise, the bump height, the perturbed normal, or a material channel after the layers.',
+    doc: 'Shows one stage of the pipeline instead of the lit image: the raw noise, the bump height, the perturbed normal, a material channel after the layers, the per-vertex ambient occlusion (1 white: open, 0 black: enclosed within half the model radius; computed on the GPU and refined over a few frames), the curvature R·H (0.5 grey flat, brighter convex, darker concave), each placement mask as computed (0 black … 1 white, no tone mapping), or the final mask of one layer after break-up.',
   },
 ] as const satisfies readonly ParamDef[];
 

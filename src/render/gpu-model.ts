@@ -40,6 +40,8 @@ export interface GpuPrimitive {
   triangles: number;
   /** Centroid, for back-to-front sorting of blended primitives. */
   centroid: [number, number, number];
+  /** The CPU-side primitive (positions, normals, indices): what the vertex AO draws from. */
+  source: PrimitiveDesc;
 }
 
 export const DEFAULT_MATERIAL: MaterialDesc = {
@@ -122,6 +124,7 @@ export class GpuModel {
         mode: p.strip ? gl.TRIANGLE_STRIP : gl.TRIANGLES,
         triangles: p.strip ? p.strip.triangles : p.indices.length / 3,
         centroid: centroid(p),
+        source: p,
       });
     }
     this.heightRange = heightRange(asset);
@@ -144,6 +147,7 @@ export class GpuModel {
       deleteGeometry(this.gl, prim.geometry);
       prim.geometry = uploadArrays(this.gl, arrays, arrays);
       prim.hasMeshMasks = true;
+      prim.source = { ...desc, ...arrays }; // what the vertex AO reads: the vertices now on the GPU
       return arrays;
     });
   }

@@ -66,8 +66,3 @@ function placementDefines(out: Defines): void {
     delete out.HAS_MESH_MASKS;
   }
 }
-
-/** True when the defines draw placement masks (the app then computes the model's mask data). */
-export function needsPlacementMasks(d: Defines): boolean {
-  return withDerivedDefines(d).PLACEMENT_MASKS === true;
-}

@@ -17,9 +17,12 @@ import { ALPHA_MODES, ENUM_CONSTANTS } from './enum-defines';
 import type { StudyScene } from './water-scene';
 import type { Environment } from './environment/environment';
 import type { Floor } from './floor/floor';
+import { shadingReadsVertexAo, type ModelVertexAo, type VertexAoMap } from './masks/model-ao';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
+/** Texture unit of a primitive's vertex AO map (vertex stage; the material uses 0–4, the scene 5–7). */
+const VERTEX_AO_UNIT = 8;
 
 
 /** The glTF material's texture slots: their #define stem, uniform stem and texture unit (index). */
@@ -47,6 +50,9 @@ export interface Frame {
   environment: Environment | null;
   /** The floor with the model's contact shadow, or null when it is off (or a study's scene is drawn). */
   floor: Floor | null;
+  /** The model's per-vertex AO maps (render/masks), bound per primitive under HAS_VERTEX_AO when the
+   *  shading reads them (shadingReadsVertexAo); absent: none. */
+  vertexAo?: ModelVertexAo | null;
   /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
   transparent: boolean;
   width: number;
@@ -81,6 +87,7 @@ interface FrameInputs {
   bounds: { center: readonly number[]; radius: number };
   /** The drawn model's lowest and highest y (normalised model space): the height mask's ends. */
   heightRange: readonly [number, number];
+  vertexAo: ModelVertexAo | null;
   /** Programs whose frame-wide uniforms are already set this frame. */
   uploaded: Set<Program>;
   shaderError: string | null;
@@ -106,9 +113,10 @@ export class Renderer {
   }
 
   /** Defines for one primitive under the frame's defines. */
-  private variant(prim: GpuPrimitive, frameDefines: Defines): Defines {
+  private variant(prim: GpuPrimitive, frameDefines: Defines, ao: VertexAoMap | null): Defines {
     const m = prim.material;
     const d: Defines = { ...frameDefines };
+    if (ao) d.HAS_VERTEX_AO = true;
     if (prim.hasUv0) d.HAS_UV0 = true;
     if (prim.hasUv1) d.HAS_UV1 = true;
     if (prim.hasTangents) d.HAS_TANGENTS = true;
@@ -131,6 +139,7 @@ export class Renderer {
     model: GpuModel | null,
     environment: Environment | null,
     uniforms: readonly FrameUniform[] = frameUniforms(params),
+    vertexAo: ModelVertexAo | null = null,
   ): FrameInputs {
     const defines = { ...paramDefines(params), ...this.options.extraDefines };
     // No maps (none, not built, or failed): the constant ambient term.
@@ -139,12 +148,13 @@ export class Renderer {
     // A model collapsed to a point was only centred, not scaled (gltf/normalise.ts).
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
     const heightRange = model?.heightRange ?? [-1, 1];
-    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, uploaded: new Set(), shaderError: null };
+    if (!shadingReadsVertexAo(params)) vertexAo = null;
+    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, uploaded: new Set(), shaderError: null };
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
-  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null): void {
-    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null);
+  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null, vertexAo: ModelVertexAo | null = null): void {
+    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null, undefined, vertexAo);
     for (const prim of model.primitives) this.programFor(prim, inputs);
   }
 
@@ -164,7 +174,8 @@ export class Renderer {
     const uniforms = frameUniforms(params); // converted once: the study's passes and every mesh program share it
     const prepared = frame.scene?.prepare(params, frame.time, uniforms);
     const model = prepared ? prepared.model : frame.model;
-    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms);
+    // The study's own scene (the water grid) has no AO maps.
+    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null));
     inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? floorError?.message ?? null;
     const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
     if (!model) return stats;
@@ -214,11 +225,12 @@ export class Renderer {
 
   /** The primitive's program under this frame's defines; on a compile error, its last good one. */
   private programFor(prim: GpuPrimitive, inputs: FrameInputs): Program | null {
-    // The primitive's own state is part of its variant: its mask data arrives after the first frames.
-    const key = prim.hasMeshMasks ? `${inputs.definesKey}|masks` : inputs.definesKey;
+    // The primitive's own state is part of its variant: its AO map and its mask data arrive after the first frames.
+    const ao = inputs.vertexAo?.mapFor(prim) ?? null;
+    const key = `${inputs.definesKey}${ao ? '|ao' : ''}${prim.hasMeshMasks ? '|masks' : ''}`;
     const cached = this.chosen.get(prim);
     if (cached?.definesKey === key && cached.program) return cached.program;
-    const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines));
+    const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao));
     let program: Program | null;
     if (p instanceof ShaderError) {
       inputs.shaderError = p.message;
@@ -256,6 +268,7 @@ export class Renderer {
     gl.useProgram(program.handle);
     this.uploadFrameUniforms(program, inputs);
     this.uploadMaterial(program, prim);
+    this.bindVertexAo(program, inputs.vertexAo?.mapFor(prim) ?? null);
 
     if (prim.material.desc.doubleSided) gl.disable(gl.CULL_FACE);
     else {
@@ -266,6 +279,15 @@ export class Renderer {
     gl.drawElements(prim.mode, prim.geometry.count, gl.UNSIGNED_INT, 0);
     stats.drawCalls++;
     stats.triangles += prim.triangles;
+  }
+
+  private bindVertexAo(program: Program, ao: VertexAoMap | null): void {
+    if (!ao) return;
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + VERTEX_AO_UNIT);
+    gl.bindTexture(gl.TEXTURE_2D, ao.texture);
+    gl.uniform1i(program.location('u_vertexAoMap'), VERTEX_AO_UNIT);
+    gl.uniform1i(program.location('u_vertexAoWidth'), ao.width);
   }
 
   private uploadMaterial(program: Program, prim: GpuPrimitive): void {

@@ -119,3 +119,42 @@ export async function dropFiles(page: Page, files: FixtureFile[]): Promise<void>
     }
   }, payload);
 }
+
+/**
+ * A unit cube with split per-face vertices and normals, `n` × `n` quads per face: n = 1 is the
+ * Khronos Box's layout (24 vertices, 12 triangles), n = 16 the subdivided cube of the mask tests.
+ */
+export function cubeDocument(n = 1): Document {
+  const doc = new Document();
+  const buffer = doc.createBuffer('data');
+  const positions: number[] = [];
+  const normals: number[] = [];
+  const indices: number[] = [];
+  const faces: [number[], number[], number[]][] = [
+    [[1, 0, 0], [0, 0, -1], [0, 1, 0]], [[-1, 0, 0], [0, 0, 1], [0, 1, 0]],
+    [[0, 1, 0], [1, 0, 0], [0, 0, -1]], [[0, -1, 0], [1, 0, 0], [0, 0, 1]],
+    [[0, 0, 1], [1, 0, 0], [0, 1, 0]], [[0, 0, -1], [-1, 0, 0], [0, 1, 0]],
+  ];
+  for (const [nrm, u, v] of faces) {
+    const base = positions.length / 3;
+    for (let j = 0; j <= n; j++)
+      for (let i = 0; i <= n; i++) {
+        const a = i / n - 0.5;
+        const b = j / n - 0.5;
+        for (let k = 0; k < 3; k++) positions.push(nrm[k] * 0.5 + a * u[k] + b * v[k]);
+        normals.push(...nrm);
+      }
+    for (let j = 0; j < n; j++)
+      for (let i = 0; i < n; i++) {
+        const q = base + j * (n + 1) + i;
+        indices.push(q, q + 1, q + n + 2, q, q + n + 2, q + n + 1);
+      }
+  }
+  const pos = doc.createAccessor().setType('VEC3').setBuffer(buffer).setArray(new Float32Array(positions));
+  const nor = doc.createAccessor().setType('VEC3').setBuffer(buffer).setArray(new Float32Array(normals));
+  const idx = doc.createAccessor().setType('SCALAR').setBuffer(buffer).setArray(new Uint32Array(indices));
+  const prim = doc.createPrimitive().setAttribute('POSITION', pos).setAttribute('NORMAL', nor).setIndices(idx);
+  const node = doc.createNode('cube').setMesh(doc.createMesh('cube').addPrimitive(prim));
+  doc.createScene('scene').addChild(node);
+  return doc;
+}

@@ -9,7 +9,7 @@
 // and sRGB encoding. The in/uniform declarations live here; the small functions before main()
 // only gather them into the chunks' structs.
 //
-// Variant defines: HAS_UV0/1, HAS_TANGENTS, HAS_COLOR_0, HAS_*_MAP with *_UV (0|1), ALPHA_MODE
+// Variant defines: HAS_UV0/1, HAS_TANGENTS, HAS_COLOR_0, HAS_VERTEX_AO (v_ao), HAS_*_MAP with *_UV (0|1), ALPHA_MODE
 // (ALPHA_MODE_OPAQUE, _MASK, _BLEND), DOUBLE_SIDED, MATERIAL_OVERRIDE, SHADING, TONEMAP,
 // UNLIT_FLAT, ENVIRONMENT, PROCEDURAL with the schema's procedural defines (src/params/procedural.ts,
 // studies.ts) and NOISE_GRADIENT. Enum defines are compared with their named constants
@@ -33,6 +33,7 @@ precision highp float;
 #include "studies/nature-study.glsl"
 #include "material/debug-views.glsl"
 #include "masks/placement.glsl"
+#include "masks/mask-views.glsl"
 #endif
 
 in vec3 v_worldPosition;
@@ -49,6 +50,9 @@ in vec4 v_tangent;
 #endif
 #ifdef HAS_COLOR_0
 in vec4 v_color;
+#endif
+#ifdef HAS_VERTEX_AO
+in float v_ao; // per-vertex ambient occlusion (masks/vertex-ao.glsl)
 #endif
 
 #ifdef PLACEMENT_MASKS
@@ -181,6 +185,14 @@ vec4 vertexColor() {
 #endif
 }
 
+float vertexAoVarying() {
+#ifdef HAS_VERTEX_AO
+  return v_ao;
+#else
+  return 1.0;
+#endif
+}
+
 GltfFactors gltfFactors() {
   return GltfFactors(u_baseColorFactor, u_metallicFactor, u_roughnessFactor, u_normalScale, u_occlusionStrength, u_emissive);
 }
@@ -245,6 +257,15 @@ PlacementInputs placementInputs() {
   return PlacementInputs(v_maskVertex, v_convexEdges, v_concaveEdges, vertexAoVarying(), normalize(v_normal), heightFraction);
 }
 #endif
+
+// The smooth curvature R·H of this point (0 without the mask data).
+float placementCurvature() {
+#ifdef PLACEMENT_MASKS
+  return v_maskVertex.z;
+#else
+  return 0.0;
+#endif
+}
 
 // The placement masks after break-up by the layers' fBm (all 0 without PLACEMENT_MASKS).
 PlacementMasks placement(NoiseField field) {
@@ -322,8 +343,11 @@ void main() {
   return;
 #endif
   applyStudyMaterial(s, field, natureStudy());
-#if DEBUG_VIEW != DEBUG_VIEW_FINAL
-  fragColor = vec4(debugViewColor(field, height, s, relief), 1.0);
+#if defined(PLACEMENT_VIEW)
+  fragColor = vec4(vec3(maskViewValue(placed, masks, placementCurvature(), u_maskCurvature)), 1.0);
+  return;
+#elif DEBUG_VIEW != DEBUG_VIEW_FINAL
+  fragColor = vec4(debugViewColor(field, height, s, relief, vertexAoVarying()), 1.0);
   return;
 #endif
 #endif

@@ -1,7 +1,8 @@
 #version 300 es
 // Mesh vertex stage: model → world → clip, and the varyings the material and the procedural
 // layers need. Positions arrive already in the normalised model space (unit bounding sphere),
-// which is also the noise space of the procedural layers (v_modelPosition).
+// which is also the noise space of the procedural layers (v_modelPosition). With HAS_VERTEX_AO,
+// the vertex's ambient occlusion (masks/vertex-ao.glsl, by gl_VertexID) goes out as v_ao.
 
 precision highp float;
 
@@ -9,6 +10,13 @@ precision highp float;
 #if STUDY == STUDY_WATER
 #define WATER_SURFACE
 #endif
+#endif
+
+#ifdef HAS_VERTEX_AO
+#include "masks/vertex-ao.glsl"
+// The primitive's AO map (render/masks/vertex-ao.ts) and its row width in texels.
+uniform highp sampler2D u_vertexAoMap;
+uniform int u_vertexAoWidth;
 #endif
 
 #ifdef WATER_SURFACE
@@ -45,7 +53,7 @@ out vec3 v_maskVertex;
 out vec3 v_convexEdges;
 out vec3 v_concaveEdges;
 // "No feature edge here" (FAR of src/masks/mesh-analysis.ts), until the model's data arrives.
-const float MASK_FAR = 1000.0;
+const float NO_EDGE_DISTANCE = 1000.0;
 #endif
 
 uniform mat4 u_model;
@@ -66,6 +74,9 @@ out vec4 v_tangent;
 #endif
 #ifdef HAS_COLOR_0
 out vec4 v_color;
+#endif
+#ifdef HAS_VERTEX_AO
+out float v_ao;
 #endif
 
 void main() {
@@ -100,10 +111,13 @@ void main() {
   v_convexEdges = a_convexEdges;
   v_concaveEdges = a_concaveEdges;
 #else
-  v_maskVertex = vec3(MASK_FAR, MASK_FAR, 0.0);
-  v_convexEdges = vec3(MASK_FAR);
-  v_concaveEdges = vec3(MASK_FAR);
+  v_maskVertex = vec3(NO_EDGE_DISTANCE, NO_EDGE_DISTANCE, 0.0);
+  v_convexEdges = vec3(NO_EDGE_DISTANCE);
+  v_concaveEdges = vec3(NO_EDGE_DISTANCE);
 #endif
+#endif
+#ifdef HAS_VERTEX_AO
+  v_ao = vertexAo(u_vertexAoMap, u_vertexAoWidth, gl_VertexID);
 #endif
   gl_Position = u_viewProjection * world;
 }

@@ -13,7 +13,7 @@
 //   normal       geometric world normal (not bumped); heightFraction 0 at the model's bottom, 1 top
 // Out: PlacementMasks, each 0..1
 //   edge   = max(1 − smoothstep(w, 2w, d_convex), smoothstep(k, 2k, c))
-//   cavity = max(1 − smoothstep(w, 2w, d_concave), smoothstep(k, 2k, −c), 1 − ao)
+//   cavity = max(1 − smoothstep(w, 2w, d_concave), smoothstep(k/2, k, −c), 1 − ao)
 //   up     = smoothstep(0.2, 0.9, N·up) · ao                     (dust: covered tops get none)
 //   height = 1 − smoothstep(0, range, t),  t = heightFraction from the bottom (or 1 − it, top)
 //   with w = edge width and k = the rounded-edge curvature (schema group Placement). Then
@@ -93,7 +93,7 @@ PlacementMasks rawPlacementMasks(PlacementInputs i, PlacementParams p) {
   float c = i.vertexMasks.z;
   PlacementMasks m;
   m.edge = max(1.0 - smoothstep(w, 2.0 * w, dConvex), smoothstep(k, 2.0 * k, c));
-  m.cavity = max(max(1.0 - smoothstep(w, 2.0 * w, dConcave), smoothstep(k, 2.0 * k, -c)), 1.0 - i.ao);
+  m.cavity = max(max(1.0 - smoothstep(w, 2.0 * w, dConcave), smoothstep(0.5 * k, k, -c)), 1.0 - i.ao);
   m.up = smoothstep(0.2, 0.9, dot(i.normal, normalize(p.up + vec3(0.0, 1e-6, 0.0)))) * i.ao;
 #if MASK_HEIGHT_FROM == MASK_HEIGHT_FROM_TOP
   float t = 1.0 - i.heightFraction;

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { defaults, PARAM_BY_ID } from '../../../src/params/schema';
 import { LIGHTING_LOOK_IDS, STUDIO_LIGHTING, THESIS_LIGHTING } from '../../../src/params/lighting-looks';
-import { PRESETS } from '../../../src/params/presets';
+import { PRESETS, STUDIO_LOOKS } from '../../../src/params/presets';
 
 describe('lighting looks', () => {
   it('the defaults are the studio look; both looks set the same parameters, all in the schema', () => {
@@ -21,9 +21,9 @@ describe('lighting looks', () => {
   });
 
   it('every preset but our own looks keeps the thesis lighting, unless it names its own value', () => {
-    const own = new Set(['default', 'weathered-bronze', 'painted-steel-chipped']);
+    expect(STUDIO_LOOKS.size).toBeGreaterThanOrEqual(7);
     for (const p of PRESETS) {
-      if (own.has(p.id)) continue;
+      if (STUDIO_LOOKS.has(p.id)) continue;
       expect(p.params.toneMapping, p.id).toBeDefined();
       expect(p.params.floor, p.id).toBe(false);
     }

@@ -18,7 +18,10 @@ const ENGINE_UNIFORMS = new Set([
   'u_face', 'u_size', 'u_source', 'u_sourceSize', 'u_levelRoughness', 'u_sampleCount', 'u_lod',
   'u_inverseViewProjection', 'u_viewport', 'u_backgroundLod',
   // the floor (render/floor/): its contact-shadow bake and blur, and its quad
+  'u_modelHeightRange',
   'u_floor', 'u_shadowHeight', 'u_direction', 'u_radius', 'u_contactShadow',
+  // the vertex AO (render/masks/): its map in the mesh, its depth and gather passes
+  'u_vertexAoMap', 'u_vertexAoWidth', 'u_lightViewProjection', 'u_targetSize', 'u_direction', 'u_depthMap', 'u_normalOffset', 'u_depthBias', 'u_maxGap',
 ]);
 
 function declaredUniforms(code: string): Set<string> {
@@ -80,13 +83,18 @@ describe('schema fields and the lists derived from them', () => {
     for (const p of PARAMS) if (p.proceduralOnly) expect(p.define, p.id).toBeTruthy();
   });
 
-  it('the five fractal enums share one option list and the FRACTAL constants', () => {
+  it('the five fractal enums share one option list and the FRACTAL constants, the six layer masks the MASK ones', () => {
     const fractals = ['dirtFractal', 'roughnessFractal', 'albedoFractal', 'metallicFractal', 'bumpFractal'].map((id) => PARAM_BY_ID.get(id) as EnumParam);
     for (const f of fractals) {
       expect(f.defineConstants, f.id).toBe('FRACTAL');
       expect(f.options, f.id).toEqual(fractals[0].options);
     }
-    expect(PARAMS.filter((p) => p.type === 'enum' && p.defineConstants).map((p) => p.id).sort()).toEqual(fractals.map((f) => f.id).sort());
+    const masks = ['dirtMask', 'roughnessMask', 'albedoMask', 'metallicMask', 'bumpMask', 'reliefMask'].map((id) => PARAM_BY_ID.get(id) as EnumParam);
+    for (const m of masks) {
+      expect(m.defineConstants, m.id).toBe('MASK');
+      expect(m.options, m.id).toEqual(masks[0].options);
+    }
+    expect(PARAMS.filter((p) => p.type === 'enum' && p.defineConstants).map((p) => p.id).sort()).toEqual([...fractals, ...masks].map((f) => f.id).sort());
   });
 
   it('ids from outside are checked at run time', () => {

@@ -1,3 +1,4 @@
+import { ENUM_CONSTANTS } from '../../../src/render/enum-defines';
 import { describe, expect, it } from 'vitest';
 import { LAYER_DEFINES, PROCEDURAL_KEYS, withDerivedDefines } from '../../../src/render/procedural-defines';
 
@@ -7,6 +8,7 @@ describe('procedural defines', () => {
     expect([...PROCEDURAL_KEYS].sort()).toEqual([
       'NOISE_SPACE', 'NOISE_OCTAVES', 'BAND_LIMIT', 'MARBLE_AXIS', 'DIRT_FRACTAL', 'ROUGHNESS_FRACTAL', 'ALBEDO_FRACTAL', 'METALLIC_FRACTAL',
       'BUMP_FRACTAL', 'BUMP_THRESHOLD', 'BUMP_INVERT', 'BUMP_METHOD', 'DEBUG_VIEW', 'STUDY', 'WATER_NORMALS',
+      'DIRT_MASK', 'ROUGHNESS_MASK', 'ALBEDO_MASK', 'METALLIC_MASK', 'BUMP_MASK', 'RELIEF_MASK', 'MASK_HEIGHT_FROM',
     ].sort());
   });
 
@@ -24,5 +26,21 @@ describe('procedural defines', () => {
   it('the gradient loop only for the analytic bump', () => {
     expect(withDerivedDefines({ BUMP_LAYER: true, BUMP_METHOD: 0 }).NOISE_GRADIENT).toBe(true);
     expect(withDerivedDefines({ BUMP_LAYER: true, BUMP_METHOD: 1 }).NOISE_GRADIENT).toBeUndefined();
+  });
+
+  it('placement masks only where a layer that is on picks one, or a mask view shows', () => {
+    const C = ENUM_CONSTANTS;
+    const on = withDerivedDefines({ DIRT_LAYER: true, DIRT_MASK: C.MASK_EDGE, BUMP_MASK: C.MASK_CAVITY, HAS_MESH_MASKS: true, MASK_HEIGHT_FROM: 0 });
+    expect(on.PLACEMENT_MASKS).toBe(true);
+    expect(on.HAS_MESH_MASKS).toBe(true);
+    expect(on.BUMP_MASK, 'the bump is off: its mask changes no code').toBeUndefined();
+    const everywhere = withDerivedDefines({ DIRT_LAYER: true, DIRT_MASK: C.MASK_EVERYWHERE, HAS_MESH_MASKS: true, MASK_HEIGHT_FROM: 1 });
+    expect(everywhere.PLACEMENT_MASKS).toBeUndefined();
+    expect(everywhere.HAS_MESH_MASKS, 'mask data unused: the same program as without it').toBeUndefined();
+    expect(everywhere.MASK_HEIGHT_FROM).toBeUndefined();
+    expect(withDerivedDefines({ DEBUG_VIEW: C.DEBUG_VIEW_MASK_EDGE }).PLACEMENT_MASKS).toBe(true);
+    expect(withDerivedDefines({ DEBUG_VIEW: C.DEBUG_VIEW_CURVATURE }).PLACEMENT_MASKS).toBe(true);
+    expect(withDerivedDefines({ DEBUG_VIEW: C.DEBUG_VIEW_FBM }).PLACEMENT_MASKS).toBeUndefined();
+    expect(withDerivedDefines({ HAS_MESH_MASKS: true }).HAS_MESH_MASKS, 'no procedural block').toBeUndefined();
   });
 });
