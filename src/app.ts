@@ -62,6 +62,8 @@ export interface AppOptions {
   fixedSize?: { width: number; height: number };
   onState?: (state: AppState, detail?: string) => void;
   onProgress?: (fraction: number, label: string) => void;
+  /** The placement masks' per-model work: a fraction and a label while it runs, null when it is done. */
+  onMaskProgress?: (fraction: number | null, label: string) => void;
   onWarnings?: (warnings: string[]) => void;
   /** Transparent canvas (embed `bg=transparent`): the GL context gets an alpha channel and frames clear to transparent. */
   alpha?: boolean;
@@ -122,7 +124,10 @@ export class App {
     this.renderer = new Renderer(this.gl, { extraDefines: options.extraDefines });
     this.maskData = new ModelMaskData(this.gl, {
       programs: () => this.renderer.programs,
-      onChange: () => this.requestRender(),
+      onChange: () => {
+        this.reportMaskProgress();
+        this.requestRender();
+      },
       warn: (message) => {
         this.asset?.warnings.push(message);
         this.options.onWarnings?.(this.warnings);
@@ -222,6 +227,32 @@ export class App {
     this.scheduled = requestAnimationFrame((t) => this.frame(t));
   }
 
+  /**
+   * Waits until the placement masks' data the parameters draw is there (analysis applied, AO
+   * done), so a screenshot shows the finished picture; gives up after a minute (a hidden page
+   * gets no animation frames to refine in).
+   */
+  private async settleMaskData(): Promise<void> {
+    this.maskData.need(this.store.peek());
+    const until = performance.now() + 60_000;
+    while (this.maskData.busy && !this.lost && performance.now() < until) {
+      this.schedule(); // the AO refines in animation frames
+      await new Promise((resolve) => setTimeout(resolve, 20));
+      this.maskData.need(this.store.peek()); // the AO starts once the analysis is applied
+    }
+  }
+
+  /** Tells the page how far the mask analysis or the AO is (null once neither runs). */
+  private reportMaskProgress(): void {
+    const report = this.options.onMaskProgress;
+    if (!report) return;
+    const { masks, aoProgress } = this.maskData.info();
+    const ao = this.maskData.vertexAo;
+    if (masks.state === 'analysing') report(masks.progress, 'Analysing the geometry for the placement masks');
+    else if (ao && !ao.done) report(aoProgress, 'Ambient occlusion for the placement masks');
+    else report(null, '');
+  }
+
   /** Resolves after the next drawn frame (forces one). */
   nextFrame(): Promise<void> {
     return new Promise((resolve) => {
@@ -238,6 +269,7 @@ export class App {
     const ao = this.maskData.vertexAo;
     const wasRefining = ao !== null && !ao.done;
     const refining = this.maskData.refine();
+    if (wasRefining) this.reportMaskProgress();
     if (!this.drawWanted && !(wasRefining && !refining)) {
       if (refining) this.schedule();
       return;
@@ -328,6 +360,7 @@ export class App {
 
   /** PNG of the current view rendered off-screen at `scale` × the canvas size. */
   async screenshot(scale = 1): Promise<Blob> {
+    await this.settleMaskData();
     const w = Math.round(this.canvas.width * scale);
     const h = Math.round(this.canvas.height * scale);
     return readPixelsToPng(this.gl, w, h, (width, height) => {

@@ -91,6 +91,7 @@ async function boot(): Promise<void> {
         if (state !== 'loading') messages.setProgress(null);
       },
       onProgress: (fraction, label) => messages.setProgress(fraction, label),
+      onMaskProgress: (fraction, label) => messages.setProgress(fraction, label),
       onWarnings: (warnings) => {
         messages.clearGroup('model');
         for (const w of warnings) messages.show('warning', w, undefined, { group: 'model' });

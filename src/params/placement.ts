@@ -47,7 +47,7 @@ export const PLACEMENT_PARAMS = [
     doc: 'How far from a sharp convex edge (a dihedral angle above 30°, as Blender’s auto-smooth) the edge mask reaches, and likewise the cavity mask from a concave crease, in units of the bounding radius R. 0.02 is a worn paint chip on a box; the thesis could not place wear at all.',
   },
   {
-    id: 'maskCurvature', group: G, label: 'Rounded-edge curvature (R·H)', type: 'number', default: 1.2, min: 0.3, max: 10, step: 0.05,
+    id: 'maskCurvature', group: G, label: 'Rounded-edge curvature (R·H)', type: 'number', default: 1.2, min: 0.3, max: 30, step: 0.05,
     uniform: 'u_maskCurvature',
     doc: 'Smooth meshes have no sharp edges, only curvature: the edge mask also takes convex places whose mean curvature H times R exceeds this (fully at twice it), and the cavity mask concave ones from half of it (dirt settles in gentler hollows than wear finds edges). A sphere has R·H = 1 everywhere, so with the default it is never an edge; the rounded cube’s fillets have about 2, a bowl’s inside about −1.',
   },

@@ -56,6 +56,8 @@ function thresholdSweep(
 /** Our own looks, lit by the studio environment (the default); every other preset is a thesis figure or study. */
 export const STUDIO_LOOKS: ReadonlySet<string> = new Set([
   'default', 'weathered-bronze', 'painted-steel-chipped', 'dusty-vase', 'robot-edge-worn', 'cube-paint-worn', 'bowl-grime',
+  // Figure 21 with the placement masks the thesis lacked: no longer the thesis' picture, so it gets the studio.
+  'fig21-rusty-staircase',
 ]);
 
 /** A thesis preset keeps the thesis' own lighting (point lights, ambient term, Reinhard, dark void, no floor). */
@@ -271,7 +273,8 @@ const ALL_PRESETS: readonly Preset[] = [
       roughnessContrast: 3,
       roughnessBias: 0.6,
       roughnessMask: 'edge',
-      maskEdgeWidth: 0.006,
+      maskEdgeWidth: 0.01,
+      maskCurvature: 15, // the rails are thin tubes (R·H ≈ 25): only their most curved parts count as edges
       frequency: 5,
     },
   },
@@ -280,7 +283,7 @@ const ALL_PRESETS: readonly Preset[] = [
     id: 'weathered-bronze',
     label: 'Weathered bronze',
     group: 'Patina looks',
-    doc: 'Bronze with green verdigris in the recesses — inside the neck and lip, where the cavity mask and the ambient occlusion say water stands — and polished high points.',
+    doc: 'Bronze with green verdigris rising from the foot, where water stands and runs off (the height mask, broken up by the fBm), and a clean polished shoulder. A smooth vase has no recesses for the cavity mask to find.',
     model: 'vase',
     params: {
       materialOverride: true,
@@ -295,8 +298,9 @@ const ALL_PRESETS: readonly Preset[] = [
       reliefColor: '#4f9c84',
       reliefSharpness: 8,
       reliefRoughness: 0.8,
-      reliefMask: 'cavity',
-      bumpMask: 'cavity',
+      reliefMask: 'height',
+      bumpMask: 'height',
+      maskHeightRange: 0.55,
       roughnessNoiseOn: true,
       roughnessFractal: 'turbulence',
       roughnessTarget: 0.6,
@@ -307,7 +311,7 @@ const ALL_PRESETS: readonly Preset[] = [
     id: 'painted-steel-chipped',
     label: 'Painted steel, chipped',
     group: 'Patina looks',
-    doc: 'Red paint over steel, chipped where the fBm dips lowest: the bare metal shows in the pits, with crisp edges.',
+    doc: 'Red paint over steel, chipped where the fBm dips lowest — and only on the edges (the edge mask): the bare metal shows in the pits along the frame and at the joints, with crisp borders.',
     model: 'robot',
     params: {
       materialOverride: true,
@@ -326,6 +330,7 @@ const ALL_PRESETS: readonly Preset[] = [
       reliefMask: 'edge',
       bumpMask: 'edge',
       maskEdgeWidth: 0.015,
+      maskCurvature: 5, // the frame's fillets and the joints, not the whole of each limb
       frequency: 3,
     },
   },
@@ -342,11 +347,12 @@ const ALL_PRESETS: readonly Preset[] = [
       roughness: 0.25,
       dirtOn: true,
       dirtFractal: 'fbm',
-      dirtColor: '#b9a98f',
+      dirtColor: '#a89478',
       dirtAmount: 1,
-      dirtContrast: 1.5,
-      dirtBias: 0.9,
+      dirtContrast: 0,
+      dirtBias: 1,
       dirtMask: 'up',
+      maskLevel: 0.75,
       roughnessNoiseOn: true,
       roughnessFractal: 'fbm',
       roughnessTarget: 0.9,
@@ -396,6 +402,7 @@ const ALL_PRESETS: readonly Preset[] = [
       roughnessBias: 1,
       roughnessMask: 'edge',
       maskEdgeWidth: 0.012,
+      maskCurvature: 5,
       maskBreakup: 0.8,
       frequency: 8,
     },

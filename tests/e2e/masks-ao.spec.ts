@@ -75,7 +75,9 @@ async function bowlFromAbove(page: Page): Promise<void> {
 test('bowl: the inside is darker than the outer side and the rim', async ({ page }) => {
   await boot(page, 'model=bowl&debugView=ao');
   const { aoMs } = await waitForAo(page);
-  // Side view (the home camera): only the outer wall shows.
+  // Side view from a little below (the home camera looks down into a low dish): only the outer wall shows.
+  await page.evaluate(() => window.patina.camera({ pitch: -10 }));
+  await waitIdle(page);
   const side = await screenshotPng(page);
   const outer = meanGrey(side, () => true);
   await page.evaluate(() => window.patina.camera({ pitch: 50 }));
@@ -125,10 +127,15 @@ test('the page keeps drawing while the AO refines, and the AO view updates when 
   // The staircase (38k triangles) takes a few seconds of AO slices: enough to interact meanwhile.
   await boot(page, 'model=staircase&debugView=ao');
   expect(await page.evaluate(() => window.patina.info().aoProgress)).toBeLessThan(1);
-  const f0 = await page.evaluate(() => window.patina.info().framesDrawn);
-  await page.evaluate(() => window.patina.camera({ yaw: 30 }));
-  await expect.poll(() => page.evaluate(() => window.patina.info().framesDrawn)).toBeGreaterThan(f0);
-  const during = await page.evaluate(() => window.patina.info());
+  // Move the camera and look two animation frames later (one AO slice each): the move is drawn
+  // while most of the AO is still to come (the staircase takes about seven slices).
+  const during = await page.evaluate(async () => {
+    const f0 = window.patina.info().framesDrawn;
+    window.patina.camera({ yaw: 30 });
+    await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+    return { ...window.patina.info(), drew: window.patina.info().framesDrawn > f0 };
+  });
+  expect(during.drew, 'the camera move was drawn').toBe(true);
   expect(during.aoProgress, 'the camera move was drawn while the AO was still refining').toBeLessThan(1);
   expect(during.pending).toBe(true);
   const { framesDrawn } = await waitForAo(page);
