@@ -2,7 +2,7 @@
 // layer or a pipeline view needs it, and the gradient loop only when the analytic bump does.
 // A layer that is off costs nothing. Which defines are which comes from the schema's fields.
 
-import { PARAMS } from '../params/schema';
+import { PARAMS, type EnumParam } from '../params/schema';
 import type { Defines } from './program-cache';
 import { ENUM_CONSTANTS } from './enum-defines';
 
@@ -42,27 +42,51 @@ const LAYER_MASKS: readonly (readonly [layer: string, mask: string])[] = [
   ['RELIEF_LAYER', 'RELIEF_MASK'],
 ];
 
-/** The debug views that show a mask or its inputs: they need the mask data too. */
-const MASK_VIEWS: ReadonlySet<number> = new Set(
-  Object.entries(ENUM_CONSTANTS)
-    .filter(([name]) => /^DEBUG_VIEW_(MASK_|CURVATURE$)/.test(name))
-    .map(([, index]) => index),
+/** Schema defines this module replaces by others (a layer's *_MASK becomes *_MASK_OF and *_MASK_NOT). */
+export const REWRITTEN_DEFINES: ReadonlyMap<string, string> = new Map(LAYER_MASKS.map(([, mask]) => [mask, `${mask}_OF`]));
+
+/** The option values of the layer masks, by index (every *_MASK enum shares them: MASK_* constants). */
+const MASK_VALUES: readonly string[] = (PARAMS.find((p) => p.define === 'DIRT_MASK') as EnumParam).options.map((o) => o.value);
+
+/** DEBUG_VIEW_MASK_EDGE … → the mask it shows; DEBUG_VIEW_MASK_DIRT … → the layer's *_MASK define. */
+const MASK_VIEWS: ReadonlyMap<number, { kind?: string; layerMask?: string }> = new Map(
+  Object.entries(ENUM_CONSTANTS).flatMap(([name, index]): [number, { kind?: string; layerMask?: string }][] => {
+    const m = /^DEBUG_VIEW_(?:MASK_(\w+)|CURVATURE)$/.exec(name);
+    if (!m) return [];
+    const what = m[1]?.toLowerCase();
+    if (!what) return [[index, {}]];
+    if (['edge', 'cavity', 'up', 'height'].includes(what)) return [[index, { kind: what }]];
+    return [[index, { layerMask: `${what.toUpperCase()}_MASK` }]];
+  }),
 );
 
 /**
- * PLACEMENT_MASKS when a layer that is on picks a mask, or a mask view shows; a layer that is off
- * loses its *_MASK define (it changes no code), so such variants share one program.
+ * PLACEMENT_MASKS when a layer that is on picks a mask, or a mask view shows. Each such layer's
+ * *_MASK becomes *_MASK_OF (the mask it reads: edge, cavity, up or height, a field name) and
+ * *_MASK_NOT (1 for an inverse), and PLACEMENT_EDGE … PLACEMENT_HEIGHT say which masks to compute
+ * at all, so a variant evaluates only the masks it uses and selects them without a branch. A layer
+ * that is off, or applies everywhere, loses its *_MASK (it changes no code).
  */
 function placementDefines(out: Defines): void {
-  let any = MASK_VIEWS.has(out.DEBUG_VIEW as number);
+  const view = MASK_VIEWS.get(out.DEBUG_VIEW as number);
+  let any = view !== undefined;
+  const kinds = new Set<string>(view?.kind ? [view.kind] : []);
   for (const [layer, mask] of LAYER_MASKS) {
-    if (out[layer] !== true || out[mask] === ENUM_CONSTANTS.MASK_EVERYWHERE) delete out[mask];
-    else if (out[mask] !== undefined) any = true;
+    const value = MASK_VALUES[out[mask] as number];
+    delete out[mask];
+    if (out[layer] !== true || value === undefined || value === 'everywhere') continue;
+    const kind = value.replace(/^not-/, '');
+    out[`${mask}_OF`] = kind;
+    out[`${mask}_NOT`] = value.startsWith('not-') ? 1 : 0;
+    if (!view?.layerMask || view.layerMask === mask) kinds.add(kind);
+    any = true;
   }
+  if (view?.layerMask) {
+    // A layer's final mask is shown: only its own mask is computed (it reads 1 when it has none).
+    for (const [, mask] of LAYER_MASKS) if (mask !== view.layerMask) delete out[`${mask}_OF`], delete out[`${mask}_NOT`];
+  }
+  for (const kind of kinds) out[`PLACEMENT_${kind.toUpperCase()}`] = true;
   if (any) out.PLACEMENT_MASKS = true;
-  else {
-    // Nothing draws a mask: the mask data and its height end change no code.
-    delete out.MASK_HEIGHT_FROM;
-    delete out.HAS_MESH_MASKS;
-  }
+  else delete out.HAS_MESH_MASKS; // nothing draws a mask: the mask data changes no code
+  if (!kinds.has('height')) delete out.MASK_HEIGHT_FROM;
 }

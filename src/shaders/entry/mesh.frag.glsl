@@ -276,11 +276,11 @@ PlacementMasks placement(NoiseField field) {
 #endif
 }
 
-// Each layer's placement mask: the one its *_MASK define picks, 1 everywhere without masks.
+// Each layer's placement mask: the one its *_MASK_OF names, 1 everywhere without masks.
 LayerMasks layerMasks(PlacementMasks m) {
 #ifdef PLACEMENT_MASKS
-  return LayerMasks(selectMask(m, DIRT_MASK), selectMask(m, ROUGHNESS_MASK), selectMask(m, ALBEDO_MASK),
-                    selectMask(m, METALLIC_MASK), selectMask(m, BUMP_MASK), selectMask(m, RELIEF_MASK));
+  return LayerMasks(DIRT_PLACEMENT(m), ROUGHNESS_PLACEMENT(m), ALBEDO_PLACEMENT(m),
+                    METALLIC_PLACEMENT(m), BUMP_PLACEMENT(m), RELIEF_PLACEMENT(m));
 #else
   return everywhere();
 #endif

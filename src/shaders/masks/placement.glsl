@@ -27,25 +27,9 @@
 #ifndef MASKS_PLACEMENT_GLSL
 #define MASKS_PLACEMENT_GLSL
 
-// A layer that is off, or applies everywhere, has no *_MASK define (render/procedural-defines.ts).
-#ifndef DIRT_MASK
-#define DIRT_MASK MASK_EVERYWHERE
-#endif
-#ifndef ROUGHNESS_MASK
-#define ROUGHNESS_MASK MASK_EVERYWHERE
-#endif
-#ifndef ALBEDO_MASK
-#define ALBEDO_MASK MASK_EVERYWHERE
-#endif
-#ifndef METALLIC_MASK
-#define METALLIC_MASK MASK_EVERYWHERE
-#endif
-#ifndef BUMP_MASK
-#define BUMP_MASK MASK_EVERYWHERE
-#endif
-#ifndef RELIEF_MASK
-#define RELIEF_MASK MASK_EVERYWHERE
-#endif
+// Which masks this variant computes (PLACEMENT_EDGE … PLACEMENT_HEIGHT) and which one each layer
+// reads come from render/procedural-defines.ts: a layer with a mask has *_MASK_OF (edge, cavity,
+// up or height: a field of PlacementMasks) and *_MASK_NOT (1 for an inverse); the others read 1.
 #ifndef MASK_HEIGHT_FROM
 #define MASK_HEIGHT_FROM MASK_HEIGHT_FROM_BOTTOM
 #endif
@@ -84,42 +68,79 @@ float shapeMask(float m, float n, PlacementParams p) {
   return clamp((m - 0.5 + n * p.breakup + p.level - 0.5) * p.contrast + 0.5, 0.0, 1.0);
 }
 
-// The four masks before break-up (the curvature, AO and mask-* debug views show these shaped with n = 0).
+// The masks this variant uses, before break-up (the others stay 0).
 PlacementMasks rawPlacementMasks(PlacementInputs i, PlacementParams p) {
-  float w = p.edgeWidth;
-  float k = p.curvature;
+  PlacementMasks m = PlacementMasks(0.0, 0.0, 0.0, 0.0);
+#ifdef PLACEMENT_EDGE
   float dConvex = min(i.vertexMasks.x, minComponent(i.convexEdges));
+  m.edge = max(1.0 - smoothstep(p.edgeWidth, 2.0 * p.edgeWidth, dConvex), smoothstep(p.curvature, 2.0 * p.curvature, i.vertexMasks.z));
+#endif
+#ifdef PLACEMENT_CAVITY
   float dConcave = min(i.vertexMasks.y, minComponent(i.concaveEdges));
-  float c = i.vertexMasks.z;
-  PlacementMasks m;
-  m.edge = max(1.0 - smoothstep(w, 2.0 * w, dConvex), smoothstep(k, 2.0 * k, c));
-  m.cavity = max(max(1.0 - smoothstep(w, 2.0 * w, dConcave), smoothstep(0.5 * k, k, -c)), 1.0 - i.ao);
+  m.cavity = max(max(1.0 - smoothstep(p.edgeWidth, 2.0 * p.edgeWidth, dConcave), smoothstep(0.5 * p.curvature, p.curvature, -i.vertexMasks.z)), 1.0 - i.ao);
+#endif
+#ifdef PLACEMENT_UP
   m.up = smoothstep(0.2, 0.9, dot(i.normal, normalize(p.up + vec3(0.0, 1e-6, 0.0)))) * i.ao;
+#endif
+#ifdef PLACEMENT_HEIGHT
 #if MASK_HEIGHT_FROM == MASK_HEIGHT_FROM_TOP
   float t = 1.0 - i.heightFraction;
 #else
   float t = i.heightFraction;
 #endif
   m.height = 1.0 - smoothstep(0.0, p.heightRange, t);
+#endif
   return m;
 }
 
 PlacementMasks placementMasks(PlacementInputs i, PlacementParams p, float n) {
   PlacementMasks m = rawPlacementMasks(i, p);
-  return PlacementMasks(shapeMask(m.edge, n, p), shapeMask(m.cavity, n, p), shapeMask(m.up, n, p), shapeMask(m.height, n, p));
+#ifdef PLACEMENT_EDGE
+  m.edge = shapeMask(m.edge, n, p);
+#endif
+#ifdef PLACEMENT_CAVITY
+  m.cavity = shapeMask(m.cavity, n, p);
+#endif
+#ifdef PLACEMENT_UP
+  m.up = shapeMask(m.up, n, p);
+#endif
+#ifdef PLACEMENT_HEIGHT
+  m.height = shapeMask(m.height, n, p);
+#endif
+  return m;
 }
 
-// The mask a layer's *_MASK define selects (MASK_EVERYWHERE: 1).
-float selectMask(PlacementMasks m, int mode) {
-  if (mode == MASK_EDGE) return m.edge;
-  if (mode == MASK_CAVITY) return m.cavity;
-  if (mode == MASK_UP) return m.up;
-  if (mode == MASK_HEIGHT) return m.height;
-  if (mode == MASK_NOT_EDGE) return 1.0 - m.edge;
-  if (mode == MASK_NOT_CAVITY) return 1.0 - m.cavity;
-  if (mode == MASK_NOT_UP) return 1.0 - m.up;
-  if (mode == MASK_NOT_HEIGHT) return 1.0 - m.height;
-  return 1.0;
-}
+// Each layer's mask: the field its *_MASK_OF names (1 − it for an inverse: *_MASK_NOT is a
+// compile-time 0 or 1), or 1 without one.
+#ifdef DIRT_MASK_OF
+#define DIRT_PLACEMENT(m) (DIRT_MASK_NOT == 1 ? 1.0 - m.DIRT_MASK_OF : m.DIRT_MASK_OF)
+#else
+#define DIRT_PLACEMENT(m) 1.0
+#endif
+#ifdef ROUGHNESS_MASK_OF
+#define ROUGHNESS_PLACEMENT(m) (ROUGHNESS_MASK_NOT == 1 ? 1.0 - m.ROUGHNESS_MASK_OF : m.ROUGHNESS_MASK_OF)
+#else
+#define ROUGHNESS_PLACEMENT(m) 1.0
+#endif
+#ifdef ALBEDO_MASK_OF
+#define ALBEDO_PLACEMENT(m) (ALBEDO_MASK_NOT == 1 ? 1.0 - m.ALBEDO_MASK_OF : m.ALBEDO_MASK_OF)
+#else
+#define ALBEDO_PLACEMENT(m) 1.0
+#endif
+#ifdef METALLIC_MASK_OF
+#define METALLIC_PLACEMENT(m) (METALLIC_MASK_NOT == 1 ? 1.0 - m.METALLIC_MASK_OF : m.METALLIC_MASK_OF)
+#else
+#define METALLIC_PLACEMENT(m) 1.0
+#endif
+#ifdef BUMP_MASK_OF
+#define BUMP_PLACEMENT(m) (BUMP_MASK_NOT == 1 ? 1.0 - m.BUMP_MASK_OF : m.BUMP_MASK_OF)
+#else
+#define BUMP_PLACEMENT(m) 1.0
+#endif
+#ifdef RELIEF_MASK_OF
+#define RELIEF_PLACEMENT(m) (RELIEF_MASK_NOT == 1 ? 1.0 - m.RELIEF_MASK_OF : m.RELIEF_MASK_OF)
+#else
+#define RELIEF_PLACEMENT(m) 1.0
+#endif
 
 #endif

@@ -1,3 +1,4 @@
+import { REWRITTEN_DEFINES } from '../../../src/render/procedural-defines';
 import { describe, expect, it } from 'vitest';
 import { loadShaderSources } from '../../shader-sources';
 import { LAYER_PARAMS, PARAMS, PARAM_BY_ID, WATER_PASS_PARAMS, defaults, isParamId, num, type EnumParam } from '../../../src/params/schema';
@@ -51,7 +52,8 @@ describe('schema ↔ shaders', () => {
   it('every define in the schema is tested by some shader', () => {
     for (const p of PARAMS) {
       if (!p.define) continue;
-      expect(assembled, `${p.id} → ${p.define}`).toMatch(new RegExp(`\\b${p.define}\\b`));
+      const read = REWRITTEN_DEFINES.get(p.define) ?? p.define; // a layer's *_MASK reaches the shader as *_MASK_OF
+      expect(assembled, `${p.id} → ${read}`).toMatch(new RegExp(`\\b${read}\\b`));
     }
   });
 });

@@ -33,7 +33,15 @@ describe('procedural defines', () => {
     const on = withDerivedDefines({ DIRT_LAYER: true, DIRT_MASK: C.MASK_EDGE, BUMP_MASK: C.MASK_CAVITY, HAS_MESH_MASKS: true, MASK_HEIGHT_FROM: 0 });
     expect(on.PLACEMENT_MASKS).toBe(true);
     expect(on.HAS_MESH_MASKS).toBe(true);
-    expect(on.BUMP_MASK, 'the bump is off: its mask changes no code').toBeUndefined();
+    expect(on.BUMP_MASK_OF, 'the bump is off: its mask changes no code').toBeUndefined();
+    expect([on.DIRT_MASK_OF, on.DIRT_MASK_NOT, on.DIRT_MASK]).toEqual(['edge', 0, undefined]);
+    expect(on.PLACEMENT_EDGE, 'only the masks a layer reads are computed').toBe(true);
+    expect(on.PLACEMENT_CAVITY).toBeUndefined();
+    expect(on.MASK_HEIGHT_FROM, 'no height mask: its end changes no code').toBeUndefined();
+    const inverse = withDerivedDefines({ RELIEF_LAYER: true, RELIEF_MASK: C.MASK_NOT_CAVITY });
+    expect([inverse.RELIEF_MASK_OF, inverse.RELIEF_MASK_NOT, inverse.PLACEMENT_CAVITY]).toEqual(['cavity', 1, true]);
+    const view = withDerivedDefines({ DIRT_LAYER: true, DIRT_MASK: C.MASK_UP, BUMP_LAYER: true, BUMP_MASK: C.MASK_EDGE, DEBUG_VIEW: C.DEBUG_VIEW_MASK_BUMP });
+    expect([view.BUMP_MASK_OF, view.DIRT_MASK_OF, view.PLACEMENT_EDGE, view.PLACEMENT_UP], 'a layer view computes that layer only').toEqual(['edge', undefined, true, undefined]);
     const everywhere = withDerivedDefines({ DIRT_LAYER: true, DIRT_MASK: C.MASK_EVERYWHERE, HAS_MESH_MASKS: true, MASK_HEIGHT_FROM: 1 });
     expect(everywhere.PLACEMENT_MASKS).toBeUndefined();
     expect(everywhere.HAS_MESH_MASKS, 'mask data unused: the same program as without it').toBeUndefined();
