@@ -15,6 +15,7 @@ import { installDropZone } from './ui/drop-zone';
 import { Panel } from './ui/panel';
 import { Toolbar } from './ui/toolbar';
 import { LightingIndicator } from './ui/lighting';
+import { ViewLegend } from './ui/view-legend';
 import { PARAMS } from './params/schema';
 import { createActions } from './ui/actions';
 import { startUrlSync } from './ui/url-sync';
@@ -91,7 +92,12 @@ async function boot(): Promise<void> {
         if (state !== 'loading') messages.setProgress(null);
       },
       onProgress: (fraction, label) => messages.setProgress(fraction, label),
-      onMaskProgress: (fraction, label) => messages.setProgress(fraction, label),
+      // Small and out of the way: the model stays visible while its mask data is computed.
+      onMaskProgress: (fraction, label) => {
+        const el = document.getElementById('mask-status')!;
+        el.hidden = fraction === null;
+        if (fraction !== null) el.textContent = `${label} ${Math.round(fraction * 100)} %`;
+      },
       onWarnings: (warnings) => {
         messages.clearGroup('model');
         for (const w of warnings) messages.show('warning', w, undefined, { group: 'model' });
@@ -149,6 +155,7 @@ async function boot(): Promise<void> {
       { status: document.getElementById('lighting-status')!, button: document.getElementById('lighting-switch') as HTMLButtonElement },
       PARAMS,
     );
+    new ViewLegend(store, document.getElementById('view-legend')!, PARAMS);
     const actions = createActions(s, messages, document.getElementById('settings-input') as HTMLInputElement);
     let panelInsets: { update(): void } | null = null;
     const panel = new Panel(store, actions, {

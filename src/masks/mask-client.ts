@@ -2,7 +2,6 @@
  * Runs the mask analysis off the main thread: one module worker per call, terminated when it finishes, fails or is
  * aborted. Where there is no Worker (Node tests) the same job runs in-line.
  */
-import { runMaskJob } from './mask-job';
 import type { MaskGeometry, MaskInput, MaskOptions } from './mesh-analysis';
 import { requestTransferables, type MaskReply, type MaskRequest } from './protocol';
 
@@ -33,7 +32,9 @@ function settle(reply: MaskReply, resolve: (r: MaskGeometry[]) => void, reject: 
 }
 
 /** the fallback without Worker: the same job, on this thread (it blocks while it runs) */
-export function analyseInline(primitives: MaskInput[], options: MaskOptions, onProgress?: MaskProgress, signal?: AbortSignal): Promise<MaskGeometry[]> {
+export async function analyseInline(primitives: MaskInput[], options: MaskOptions, onProgress?: MaskProgress, signal?: AbortSignal): Promise<MaskGeometry[]> {
+  // Loaded on demand: the app itself always has a Worker, so the analysis stays out of its first-paint bundle.
+  const { runMaskJob } = await import('./mask-job');
   return new Promise((resolve, reject) => {
     if (signal?.aborted) return reject(abortReason(signal));
     let over = false;

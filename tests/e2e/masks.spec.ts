@@ -221,6 +221,9 @@ test.describe('placement masks', () => {
     expect(redness(edges, cx, cy), 'edges only: the face centre is clean').toBeLessThan(20);
     expect(redness(edges, b.x0 + 4, cy), 'edges only: the fillet is red').toBeGreaterThan(100);
     const mask = await maskShot(page, { debugView: 'mask-dirt' });
+    await expect(page.locator('#view-legend'), 'a legend says how to read the view').toContainText('Final mask: dirt');
+    await expect(page.locator('#view-legend')).toContainText('1 applies');
+    await expect(page.locator('#mask-status'), 'the mask work is done: its status is gone').toBeHidden();
     expect(grey(mask, b.x0 + 4, cy), 'the final dirt mask is white on the fillet').toBeGreaterThan(0.9);
     expect(grey(mask, cx, cy)).toBeLessThan(0.05);
   });
