@@ -227,4 +227,48 @@ test.describe('placement masks', () => {
     expect(grey(mask, b.x0 + 4, cy), 'the final dirt mask is white on the fillet').toBeGreaterThan(0.9);
     expect(grey(mask, cx, cy)).toBeLessThan(0.05);
   });
+
+  test('the height mask runs from the bottom (or the top) over its band; the up direction is a parameter', async ({ page }) => {
+    await boot(page, `controls=0&model=sphere&${SMOOTH}&debugView=mask-height&maskHeightRange=0.3`);
+    const column = async (params: Record<string, unknown>): Promise<{ top: number; middle: number; bottom: number }> => {
+      const png = await maskShot(page, params);
+      const b = box(png);
+      const x = (b.x0 + b.x1) / 2;
+      return { top: grey(png, x, b.y0 + 3), middle: grey(png, x, (b.y0 + b.y1) / 2), bottom: grey(png, x, b.y1 - 3) };
+    };
+    const fromBottom = await column({});
+    expect(fromBottom.bottom, 'the bottom is in the band').toBeGreaterThan(0.8);
+    expect(fromBottom.middle, 'the middle is above a band of 0.3 of the height').toBeLessThan(0.05);
+    expect(fromBottom.top).toBeLessThan(0.05);
+    const fromTop = await column({ maskHeightFrom: 'top' });
+    expect(fromTop.top).toBeGreaterThan(0.8);
+    expect(fromTop.bottom).toBeLessThan(0.05);
+    // The up mask with the up direction turned over: the underside gets the dust.
+    const up = await column({ debugView: 'mask-up' });
+    const down = await column({ debugView: 'mask-up', maskUp: [0, -1, 0] });
+    expect(up.top).toBeGreaterThan(0.9);
+    expect(up.bottom).toBeLessThan(0.05);
+    expect(down.bottom).toBeGreaterThan(0.9);
+    expect(down.top).toBeLessThan(0.05);
+  });
+
+  test('break-up makes a mask border ragged; 0 leaves it smooth', async ({ page }) => {
+    await boot(page, `controls=0&model=rounded-cube&debugView=mask-edge&maskContrast=2&cam=0,0,3.2,0,0,0&floor=0`);
+    /** Mean absolute difference between vertically neighbouring pixels inside the object: how ragged the mask is. */
+    const roughness = (png: PNG): number => {
+      let sum = 0, n = 0;
+      for (let y = 1; y < png.height; y++)
+        for (let x = 0; x < png.width; x++) {
+          const i = (y * png.width + x) * 4, j = i - png.width * 4;
+          if (!isObjectPixel(png.data, i) || !isObjectPixel(png.data, j)) continue;
+          sum += Math.abs(png.data[i + 1] - png.data[j + 1]);
+          n++;
+        }
+      return sum / Math.max(1, n);
+    };
+    const smooth = roughness(await maskShot(page, { maskBreakup: 0 }));
+    const ragged = roughness(await maskShot(page, { maskBreakup: 2 }));
+    console.log(`edge mask, mean |vertical step| (0–255): break-up 0 → ${smooth.toFixed(2)}, 2 → ${ragged.toFixed(2)}`);
+    expect(ragged).toBeGreaterThan(smooth * 1.5);
+  });
 });
