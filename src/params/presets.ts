@@ -320,7 +320,7 @@ const ALL_PRESETS: readonly Preset[] = [
       roughness: 0.45,
       bumpOn: true,
       bumpFractal: 'fbm',
-      bumpThreshold: -0.18,
+      bumpThreshold: -0.05,
       bumpStrength: 0.06,
       reliefOn: true,
       reliefColor: '#b8bcc2',
@@ -329,7 +329,7 @@ const ALL_PRESETS: readonly Preset[] = [
       reliefMetallic: 1,
       reliefMask: 'edge',
       bumpMask: 'edge',
-      maskEdgeWidth: 0.015,
+      maskEdgeWidth: 0.03,
       maskCurvature: 5, // the frame's fillets and the joints, not the whole of each limb
       frequency: 3,
     },
