@@ -3,22 +3,13 @@
 // looks the same on a 2 cm ring and a 200 m building.
 
 import type { PrimitiveDesc, Vec3 } from './asset';
+import { positionBox } from './position-box';
 
 /** Normalises positions in place; returns the original bounding sphere (model units). */
 export function normalise(primitives: PrimitiveDesc[]): { center: Vec3; radius: number } {
-  const min = [Infinity, Infinity, Infinity];
-  const max = [-Infinity, -Infinity, -Infinity];
-  for (const p of primitives) {
-    const a = p.positions;
-    for (let i = 0; i < a.length; i += 3) {
-      for (let k = 0; k < 3; k++) {
-        const v = a[i + k];
-        if (v < min[k]) min[k] = v;
-        if (v > max[k]) max[k] = v;
-      }
-    }
-  }
-  if (!Number.isFinite(min[0])) return { center: [0, 0, 0], radius: 1 }; // no vertices at all
+  const box = positionBox(primitives.map((p) => p.positions));
+  if (!box) return { center: [0, 0, 0], radius: 1 }; // no vertices at all
+  const { min, max } = box;
   const center: Vec3 = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2];
   // Radius from the actual vertices (not the box corner), so the model touches the unit sphere.
   let r2 = 0;

@@ -53,6 +53,18 @@ function thresholdSweep(
   });
 }
 
+/**
+ * Paint worn through to bare steel on the edges: the dirt layer at full strength turns the colour
+ * to `steel` and the metallic layer turns it to metal, both only where the edge mask says (its
+ * break-up by the fBm makes the border ragged).
+ */
+function steelThroughPaintOnEdges(steel: string): Partial<Params> {
+  return {
+    dirtOn: true, dirtFractal: 'fbm', dirtColor: steel, dirtAmount: 1, dirtContrast: 0, dirtBias: 1, dirtMask: 'edge',
+    metallicNoiseOn: true, metallicFractal: 'fbm', metallicTarget: 1, metallicAmount: 1, metallicContrast: 0, metallicBias: 1, metallicMask: 'edge',
+  };
+}
+
 /** Our own looks, lit by the studio environment (the default); every other preset is a thesis figure or study. */
 export const STUDIO_LOOKS: ReadonlySet<string> = new Set([
   'default', 'weathered-bronze', 'painted-steel-chipped', 'dusty-vase', 'robot-edge-worn', 'cube-paint-worn', 'bowl-grime',
@@ -380,20 +392,7 @@ const ALL_PRESETS: readonly Preset[] = [
       albedo: '#2b5fa8',
       metallic: 0,
       roughness: 0.5,
-      dirtOn: true,
-      dirtFractal: 'fbm',
-      dirtColor: '#c7cbd0',
-      dirtAmount: 1,
-      dirtContrast: 0,
-      dirtBias: 1,
-      dirtMask: 'edge',
-      metallicNoiseOn: true,
-      metallicFractal: 'fbm',
-      metallicTarget: 1,
-      metallicAmount: 1,
-      metallicContrast: 0,
-      metallicBias: 1,
-      metallicMask: 'edge',
+      ...steelThroughPaintOnEdges('#c7cbd0'),
       roughnessNoiseOn: true,
       roughnessFractal: 'fbm',
       roughnessTarget: 0.25,
@@ -418,20 +417,7 @@ const ALL_PRESETS: readonly Preset[] = [
       albedo: '#e0b32a',
       metallic: 0,
       roughness: 0.4,
-      dirtOn: true,
-      dirtFractal: 'fbm',
-      dirtColor: '#bfc3c8',
-      dirtAmount: 1,
-      dirtContrast: 0,
-      dirtBias: 1,
-      dirtMask: 'edge',
-      metallicNoiseOn: true,
-      metallicFractal: 'fbm',
-      metallicTarget: 1,
-      metallicAmount: 1,
-      metallicContrast: 0,
-      metallicBias: 1,
-      metallicMask: 'edge',
+      ...steelThroughPaintOnEdges('#bfc3c8'),
       maskBreakup: 0.9,
       frequency: 6,
     },

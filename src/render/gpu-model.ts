@@ -8,6 +8,7 @@ import { createImageTexture } from '../gl/texture';
 import { mat3 } from 'gl-matrix';
 import type { MaskGeometry } from '../masks/mesh-analysis';
 import { remapPrimitive, type MaskedArrays } from '../masks/remap';
+import { positionBox } from '../gltf/position-box';
 
 /** Attribute locations of the placement-mask data (mesh.vert.glsl; 0–5 are the glTF attributes). */
 export const MASK_ATTRIBUTES = { vertexMasks: 6, convexEdges: 7, concaveEdges: 8 } as const;
@@ -127,7 +128,8 @@ export class GpuModel {
         source: p,
       });
     }
-    this.heightRange = heightRange(asset);
+    const box = positionBox(asset.primitives.map((p) => p.positions));
+    this.heightRange = box ? [box.min[1], box.max[1]] : [-1, 1];
   }
 
   /** Lowest and highest y of the model (normalised model space): the height mask's ends. */
@@ -186,17 +188,6 @@ function uploadArrays(
   if (p.colors) attributes.push({ location: 5, size: 4, data: p.colors });
   if (masks) for (const [name, location] of Object.entries(MASK_ATTRIBUTES)) attributes.push({ location, size: 3, data: masks[name as keyof typeof MASK_ATTRIBUTES] });
   return createGeometry(gl, attributes, p.indices);
-}
-
-function heightRange(asset: Asset): [number, number] {
-  let lo = Infinity;
-  let hi = -Infinity;
-  for (const p of asset.primitives)
-    for (let i = 1; i < p.positions.length; i += 3) {
-      lo = Math.min(lo, p.positions[i]);
-      hi = Math.max(hi, p.positions[i]);
-    }
-  return Number.isFinite(lo) ? [lo, hi] : [-1, 1];
 }
 
 /** Decodes the asset's encoded images; an undecodable one becomes null plus a warning. */

@@ -3,20 +3,13 @@
 // whose inside is what matters) need to be seen from above.
 
 import type { Asset } from '../gltf/asset';
+import { positionBox } from '../gltf/position-box';
 import { DEFAULT_CAMERA, type CameraState } from './camera';
 
 /** Extent along Y of the normalised positions (0 for a sheet lying in XZ). */
 export function heightExtent(asset: Asset): number {
-  let min = Infinity;
-  let max = -Infinity;
-  for (const p of asset.primitives) {
-    for (let i = 1; i < p.positions.length; i += 3) {
-      const y = p.positions[i];
-      if (y < min) min = y;
-      if (y > max) max = y;
-    }
-  }
-  return max > min ? max - min : 0;
+  const box = positionBox(asset.primitives.map((p) => p.positions));
+  return box ? box.max[1] - box.min[1] : 0;
 }
 
 /** Below this height (in units of the bounding radius; a sphere has 2) a model is a low dish: the bowl has 0.58, the teapot 0.94. */

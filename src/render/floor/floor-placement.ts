@@ -3,6 +3,8 @@
 // tall the slab is whose depth becomes the shadow (parts higher above the floor cast less).
 // Model space: the loader has normalised the model into its unit bounding sphere.
 
+import { positionBox } from '../../gltf/position-box';
+
 export interface FloorPlacement {
   /** Height of the floor plane (just under the lowest vertex, so the two never z-fight). */
   y: number;
@@ -22,18 +24,9 @@ const MARGIN = 0.35;
 
 /** The placement for the positions of every primitive (xyz triples, model space). */
 export function floorPlacement(positions: readonly ArrayLike<number>[]): FloorPlacement {
-  const min = [Infinity, Infinity, Infinity];
-  const max = [-Infinity, -Infinity, -Infinity];
-  for (const a of positions) {
-    for (let i = 0; i + 2 < a.length; i += 3) {
-      for (let k = 0; k < 3; k++) {
-        const v = a[i + k];
-        if (v < min[k]) min[k] = v;
-        if (v > max[k]) max[k] = v;
-      }
-    }
-  }
-  if (!Number.isFinite(min[0])) return { y: -1, centerX: 0, centerZ: 0, halfSize: 1, shadowHeight: 1 };
+  const box = positionBox(positions);
+  if (!box) return { y: -1, centerX: 0, centerZ: 0, halfSize: 1, shadowHeight: 1 };
+  const { min, max } = box;
   const footprint = Math.max(max[0] - min[0], max[2] - min[2]) / 2;
   const height = max[1] - min[1];
   return {
