@@ -50,7 +50,7 @@ export interface AppInfo {
   aoMs: number | null;
   /** The placement masks' mesh analysis: state, progress, analysisMs, error. */
   masks: Readonly<MeshMaskStatus>;
-  /** Work still under way: a frame scheduled, a model loading, the validator checking one, or the AO refining. Tests wait for false. */
+  /** Work still under way: a frame scheduled, a model loading, the validator checking one, the mask analysis running or the AO refining. Tests wait for false. */
   pending: boolean;
 }
 
