@@ -32,9 +32,14 @@
 //   bit-identical on SwiftShader). Thesis / CONTRACT.md section 7 parameters: frequency 4,
 //   amplitude 0.5, persistence 0.5, lacunarity 2, octaves 4: fbm(p, 4.0, 0.5, 0.5, 2.0, 4).
 //
-// Octaves: 1..NOISE_MAX_OCTAVES (8). The loops run to the constant 8 and break at `octaves`
-//   (callers pass a compile-time constant such as NOISE_OCTAVES, so the loop unrolls);
-//   octaves <= 0 gives 0, octaves > 8 is treated as 8.
+// Octaves: 1..NOISE_MAX_OCTAVES (8); octaves <= 0 gives 0. Callers pass a compile-time
+//   constant (NOISE_OCTAVES, which the schema keeps in 1..8), so after inlining the loop
+//   `i < octaves` has a constant trip count and the compiler unrolls it.
+// No branches: nothing inside the loops is conditional (no `break`, no `if (w > 0.0)` to skip
+//   a faded-out octave). SwiftShader runs both sides of a branch, so a skip saved nothing and
+//   its masking cost a lot: on the benchmark's corrosion (960x540 sphere) the frame went from
+//   2.59x to 2.22x the plain PBR frame when the loop lost its `break` and its `if`. A weight
+//   of 0 adds (a * 0) * n = +-0, so the sums are bit-identical to the skipping loop.
 //
 // Lattice: NoiseLattice(shift, phase), the same for every octave; noise/field.glsl derives it
 //   from the seed. GLSL_NOISE_LATTICE (both 0) is glsl-noise's cnoise, bit for bit.
@@ -45,7 +50,7 @@
 //   f_i * footprint is the pixel size in lattice cells of octave i (the noise has about one
 //   feature per lattice cell). Below 0.25 (4 or more pixels per cell) the octave is kept
 //   whole; at 0.5 and above (2 pixels per cell or fewer: the Nyquist limit for features one
-//   cell wide) it would only alias, so its weight is 0 and it is not evaluated at all; between
+//   cell wide) it would only alias, so its weight is 0 (it is still evaluated: see No branches); between
 //   it fades out smoothly, so octaves disappear without popping as the camera moves away.
 //   footprint = 0.0 turns band-limiting off: every weight is exactly 1. The weight is a
 //   constant for the purpose of the gradient (footprint is a per-pixel input, not a
@@ -107,13 +112,10 @@ vec2 octaveSums(vec3 p, float frequency, float amplitude, float persistence, flo
   vec2 sum = vec2(0.0);
   float f = frequency;
   float a = amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
-    if (i >= octaves) break;
-    float w = footprint > 0.0 ? octaveWeight(f, footprint) : 1.0;
-    if (w > 0.0) {
-      float n = cnoise(f * p + lattice.phase, lattice.shift);
-      sum += (a * w) * vec2(n, abs(n));
-    }
+  for (int i = 0; i < octaves; ++i) {
+    float w = octaveWeight(f, footprint);
+    float n = cnoise(f * p + lattice.phase, lattice.shift);
+    sum += (a * w) * vec2(n, abs(n));
     f *= lacunarity;
     a *= persistence;
   }
@@ -127,15 +129,12 @@ OctaveSums octaveSumsGrad(vec3 p, float frequency, float amplitude, float persis
   OctaveSums r = OctaveSums(vec4(0.0), vec4(0.0));
   float f = frequency;
   float a = amplitude;
-  for (int i = 0; i < NOISE_MAX_OCTAVES; ++i) {
-    if (i >= octaves) break;
-    float w = footprint > 0.0 ? octaveWeight(f, footprint) : 1.0;
-    if (w > 0.0) {
-      vec4 n = cnoiseGrad(f * p + lattice.phase, lattice.shift);
-      vec4 term = (a * w) * vec4(n.x, f * n.yzw);
-      r.fbm += term;
-      r.turbulence += sign(n.x) * term;
-    }
+  for (int i = 0; i < octaves; ++i) {
+    float w = octaveWeight(f, footprint);
+    vec4 n = cnoiseGrad(f * p + lattice.phase, lattice.shift);
+    vec4 term = (a * w) * vec4(n.x, f * n.yzw);
+    r.fbm += term;
+    r.turbulence += sign(n.x) * term;
     f *= lacunarity;
     a *= persistence;
   }

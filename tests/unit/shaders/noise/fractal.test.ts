@@ -34,9 +34,11 @@ describe('noise/fractal.glsl', () => {
     expect(code).toContain(`return 1.0 - smoothstep(${BAND_LIMIT_START}, ${BAND_LIMIT_END}, frequency * footprint);`);
   });
 
-  it('holds the only octave loops of the noise GLSL: one value-only, one with gradients', () => {
-    const loop = /for \(int i = 0; i < NOISE_MAX_OCTAVES; \+\+i\) \{\n\s*if \(i >= octaves\) break;/g;
+  it('holds the only octave loops of the noise GLSL: one value-only, one with gradients, branch-free', () => {
+    const loop = /for \(int i = 0; i < octaves; \+\+i\) \{/g;
     expect(stripComments(FRACTAL).match(loop)?.length).toBe(2);
+    // No branch inside them (SwiftShader runs both sides; the masking costs more than it saves).
+    for (const name of ['octaveSums', 'octaveSumsGrad']) expect(stripComments(glslBody(name)), name).not.toMatch(/\bif\b|\bbreak\b|\?/);
     expect(stripComments(glslBody('octaveSums'))).toContain('cnoise(f * p + lattice.phase, lattice.shift)');
     expect(stripComments(glslBody('octaveSumsGrad'))).toContain('cnoiseGrad(f * p + lattice.phase, lattice.shift)');
     // No other noise chunk, shipped or test-only, has a loop of its own.
