@@ -229,15 +229,32 @@ function perlin(x: number, y: number, z: number, out: NoiseGrad | null, shift: V
   const sx = fx + shift[0]; // Pi0 = floor(P) + shift (integers: exact)
   const sy = fy + shift[1];
   const sz = fz + shift[2];
+  // Pf0 = fract(P), untouched by the shift
+  return latticeNoise(sx, sy, sz, sx + 1, sy + 1, sz + 1, x - fx, y - fy, z - fz, out);
+}
+
+/** GLSL mod for integers: x − y·⌊x / y⌋ (non-negative for y > 0). */
+const modPositive = (x: number, y: number): number => x - y * Math.floor(x / y);
+
+/** pnoise (glsl-noise periodic/3d.glsl, period `rep`, an integer); with `out`, also its gradient (pnoiseGrad). */
+function periodicPerlin(x: number, y: number, z: number, out: NoiseGrad | null, rep: number): number {
+  const fx = Math.floor(x);
+  const fy = Math.floor(y);
+  const fz = Math.floor(z);
+  const X = modPositive(fx, rep); // Pi0 = mod(floor(P), rep); Pi1 = mod(Pi0 + 1, rep)
+  const Y = modPositive(fy, rep);
+  const Z = modPositive(fz, rep);
+  return latticeNoise(X, Y, Z, modPositive(X + 1, rep), modPositive(Y + 1, rep), modPositive(Z + 1, rep), x - fx, y - fy, z - fz, out);
+}
+
+/** perlin.glsl latticeNoiseGrad: the noise of the cell with corners (sx, sy, sz), (tx, ty, tz) at fract(P) = (x0, y0, z0). */
+function latticeNoise(sx: number, sy: number, sz: number, tx: number, ty: number, tz: number, x0: number, y0: number, z0: number, out: NoiseGrad | null): number {
   const X0 = mod289(sx);
   const Y0 = mod289(sy);
   const Z0 = mod289(sz);
-  const X1 = mod289(sx + 1);
-  const Y1 = mod289(sy + 1);
-  const Z1 = mod289(sz + 1);
-  const x0 = x - fx; // Pf0 = fract(P), untouched by the shift
-  const y0 = y - fy;
-  const z0 = z - fz;
+  const X1 = mod289(tx);
+  const Y1 = mod289(ty);
+  const Z1 = mod289(tz);
   const x1 = x0 - 1; // Pf1 = Pf0 - 1
   const y1 = y0 - 1;
   const z1 = z0 - 1;
@@ -295,6 +312,16 @@ export function cnoise(x: number, y: number, z: number, shift: Vec3Tuple = NO_SH
 export function cnoiseGrad(x: number, y: number, z: number, shift: Vec3Tuple = NO_SHIFT): NoiseGrad {
   const out: NoiseGrad = [0, 0, 0, 0];
   perlin(x, y, z, out, shift);
+  return out;
+}
+
+/**
+ * [pnoise, ∂/∂x, ∂/∂y, ∂/∂z] (perlin.glsl pnoiseGrad): classic noise with period `rep` (an
+ * integer) in x, y and z; equal to cnoiseGrad wherever 0 ≤ floor(P) and floor(P) + 1 < rep.
+ */
+export function pnoiseGrad(x: number, y: number, z: number, rep: number): NoiseGrad {
+  const out: NoiseGrad = [0, 0, 0, 0];
+  periodicPerlin(x, y, z, out, rep);
   return out;
 }
 

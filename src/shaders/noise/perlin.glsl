@@ -31,6 +31,14 @@
 //          fadeDerivative(t) = 30 t^2 (t - 1)^2, dT/du_x = n_yz.y - n_yz.x,
 //          dT/du_y = mix(n_z.z - n_z.x, n_z.w - n_z.y, u_x), dT/du_z = bilinear(n_ij1 - n_ij0).
 //          Costs about 1.5 cnoise; replaces the 4 to 6 cnoise calls of finite differences.
+//   vec4 pnoiseGrad(vec3 P, vec3 rep)
+//     the periodic noise of glsl-noise (periodic/3d.glsl pnoise: the integer cell taken mod rep
+//     before the hash, rep integers) with the same gradient: period rep in x, y and z, and
+//     equal to cnoiseGrad(P, 0) wherever floor(P) + 1 < rep componentwise (P >= 0). It fills
+//     the tiled volume of the fast noise (render/noise-volume/, noise/tiled.glsl).
+//   vec4 latticeNoiseGrad(vec3 Pi0, vec3 Pi1, vec3 Pf0)
+//     the part both share, from the corner cells Pi0, Pi1 and fract(P): the statements of
+//     cnoise after its first two, unchanged (tests/unit/shaders/noise/perlin.test.ts).
 //
 // Time: the noise has no time argument; animate with cnoise(p + offset, shift) or
 //   cnoise(vec3(p.xy, p.z + t), shift) (the thesis' extra dimension for time, Figure 8).
@@ -124,14 +132,12 @@ float cnoise(vec3 P, vec3 shift)
   return 2.2 * n_xyz;
 }
 
-// Classic Perlin noise and its gradient: vec4(cnoise(P, shift), grad cnoise(P, shift)).
-vec4 cnoiseGrad(vec3 P, vec3 shift)
+// The value and gradient of classic noise in the cell with corners Pi0, Pi1 at Pf0 = fract(P):
+// cnoise's statements after its cell setup, then the gradient.
+vec4 latticeNoiseGrad(vec3 Pi0, vec3 Pi1, vec3 Pf0)
 {
-  vec3 Pi0 = floor(P) + shift; // Integer part for indexing
-  vec3 Pi1 = Pi0 + vec3(1.0); // Integer part + 1
   Pi0 = mod289(Pi0);
   Pi1 = mod289(Pi1);
-  vec3 Pf0 = fract(P); // Fractional part for interpolation
   vec3 Pf1 = Pf0 - vec3(1.0); // Fractional part - 1.0
   vec4 ix = vec4(Pi0.x, Pi1.x, Pi0.x, Pi1.x);
   vec4 iy = vec4(Pi0.yy, Pi1.yy);
@@ -209,6 +215,20 @@ vec4 cnoiseGrad(vec3 P, vec3 shift)
                        mix(dn_yz.x, dn_yz.y, fade_xyz.x));
   vec3 gradient = g_xyz + fadeDerivative(Pf0) * dn_dfade;
   return 2.2 * vec4(n_xyz, gradient);
+}
+
+// Classic Perlin noise and its gradient: vec4(cnoise(P, shift), grad cnoise(P, shift)).
+vec4 cnoiseGrad(vec3 P, vec3 shift)
+{
+  vec3 Pi0 = floor(P) + shift; // Integer part for indexing
+  return latticeNoiseGrad(Pi0, Pi0 + vec3(1.0), fract(P));
+}
+
+// Periodic noise (glsl-noise pnoise, period rep) and its gradient.
+vec4 pnoiseGrad(vec3 P, vec3 rep)
+{
+  vec3 Pi0 = mod(floor(P), rep); // Integer part, modulo period
+  return latticeNoiseGrad(Pi0, mod(Pi0 + vec3(1.0), rep), fract(P));
 }
 
 #endif // NOISE_PERLIN_GLSL

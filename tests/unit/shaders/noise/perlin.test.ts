@@ -15,7 +15,7 @@ describe('noise/perlin.glsl', () => {
   });
 
   it('declares the documented signatures', () => {
-    expectSignatures(PERLIN, ['float cnoise(vec3 P, vec3 shift)', 'vec4 cnoiseGrad(vec3 P, vec3 shift)']);
+    expectSignatures(PERLIN, ['float cnoise(vec3 P, vec3 shift)', 'vec4 latticeNoiseGrad(vec3 Pi0, vec3 Pi1, vec3 Pf0)', 'vec4 cnoiseGrad(vec3 P, vec3 shift)', 'vec4 pnoiseGrad(vec3 P, vec3 rep)']);
   });
 
   it('cnoise body equals glsl-noise classic/3d.glsl cnoise but for `floor(P) + shift` (whitespace/comments ignored)', () => {
@@ -28,13 +28,22 @@ describe('noise/perlin.glsl', () => {
     expect(ours).toBe(patched);
   });
 
-  it('cnoiseGrad computes its value with the statements of cnoise', () => {
+  it('cnoiseGrad and pnoiseGrad compute their value with the statements of cnoise and pnoise', () => {
     const cBody = normalise(glslFunction(PERLIN, 'float cnoise(vec3 P, vec3 shift)'));
-    const cGrad = normalise(glslFunction(PERLIN, 'vec4 cnoiseGrad(vec3 P, vec3 shift)'));
-    const cPrefix = cBody.slice('floatcnoise(vec3P,vec3shift)'.length, cBody.indexOf('return2.2*n_xyz;'));
-    expect(cPrefix.length).toBeGreaterThan(1500);
-    expect(cGrad.startsWith(`vec4cnoiseGrad(vec3P,vec3shift)${cPrefix}`)).toBe(true);
-    expect(cGrad.endsWith('return2.2*vec4(n_xyz,gradient);}')).toBe(true);
+    const lattice = normalise(glslFunction(PERLIN, 'vec4 latticeNoiseGrad(vec3 Pi0, vec3 Pi1, vec3 Pf0)'));
+    // cnoise without its cell setup (Pi0, Pi1 and Pf0 are the shared function's parameters).
+    const setup = 'vec3Pi0=floor(P)+shift;vec3Pi1=Pi0+vec3(1.0);';
+    const cStatements = cBody.slice('floatcnoise(vec3P,vec3shift){'.length, cBody.indexOf('return2.2*n_xyz;')).replace(setup, '').replace('vec3Pf0=fract(P);', '');
+    expect(cStatements.length).toBeGreaterThan(1500);
+    expect(lattice.startsWith(`vec4latticeNoiseGrad(vec3Pi0,vec3Pi1,vec3Pf0){${cStatements}`)).toBe(true);
+    expect(lattice.endsWith('return2.2*vec4(n_xyz,gradient);}')).toBe(true);
+    expect(normalise(glslFunction(PERLIN, 'vec4 cnoiseGrad(vec3 P, vec3 shift)'))).toBe(
+      'vec4cnoiseGrad(vec3P,vec3shift){vec3Pi0=floor(P)+shift;returnlatticeNoiseGrad(Pi0,Pi0+vec3(1.0),fract(P));}');
+    // pnoise's cell setup, as in glsl-noise periodic/3d.glsl.
+    const pRef = normalise(glslFunction(readGlslNoise('periodic/3d.glsl'), 'float pnoise(vec3 P, vec3 rep)'));
+    expect(pRef).toContain('vec3Pi0=mod(floor(P),rep);vec3Pi1=mod(Pi0+vec3(1.0),rep);');
+    expect(normalise(glslFunction(PERLIN, 'vec4 pnoiseGrad(vec3 P, vec3 rep)'))).toBe(
+      'vec4pnoiseGrad(vec3P,vec3rep){vec3Pi0=mod(floor(P),rep);returnlatticeNoiseGrad(Pi0,mod(Pi0+vec3(1.0),rep),fract(P));}');
   });
 
   it('ships only what the app calls', () => {
