@@ -7,6 +7,7 @@ import { Renderer, type Frame } from './render/renderer';
 import { WATER_CAMERA_HOME, WaterScene } from './render/water-scene';
 import { Environment } from './render/environment/environment';
 import { Floor } from './render/floor/floor';
+import { NoiseVolume, type NoiseVolumeInfo } from './render/noise-volume/noise-volume';
 import type { Defines } from './render/program-cache';
 import { GpuModel, decodeImages } from './render/gpu-model';
 import { OrbitCamera } from './scene/camera';
@@ -44,6 +45,8 @@ export interface AppInfo {
   environmentBuildMs: number | null;
   /** Milliseconds the floor's last contact-shadow bake took (null: none baked). */
   floorBakeMs: number | null;
+  /** The fast noise's tiled volume (cells per side, texels per side, bytes, bake ms); null until noiseQuality=fast first draws. */
+  noiseVolume: NoiseVolumeInfo | null;
   /** The model's per-vertex ambient occlusion, fraction of its directions done (0 without a model). */
   aoProgress: number;
   /** Milliseconds from the model (or the restored context) being ready to its AO being done; null until done. */
@@ -106,6 +109,8 @@ export class App {
   private environment: Environment | null = null;
   /** The floor and the model's contact shadow, created when the floor is first shown; baked again after context loss. */
   private floor: Floor | null = null;
+  /** The fast noise's volume, created when noiseQuality=fast first draws; baked again after context loss. */
+  private noiseVolume: NoiseVolume | null = null;
   /** Seconds on the animation clock; advances only while something animates and play is on. */
   time = 0;
   framesDrawn = 0;
@@ -167,7 +172,8 @@ export class App {
         const images = await decodeImages(asset);
         if (this.lost) throw new Error('the WebGL context is lost; the model will be shown when it is restored');
         const next = new GpuModel(this.gl, asset, images);
-        this.renderer.warmUp(next, this.store.peek(), this.environmentFor(this.store.peek()));
+        const params = this.store.peek();
+        this.renderer.warmUp(next, params, this.environmentFor(params), null, this.noiseVolumeFor(params));
         this.maskData.setModel(next, next.asset === this.gpuModel?.asset);
         this.gpuModel?.dispose();
         this.gpuModel = next;
@@ -338,7 +344,13 @@ export class App {
     const environment = this.environmentFor(params);
     const floor = params.floor ? (this.floor ??= new Floor(this.gl, this.renderer.programs)) : null;
     this.maskData.need(params);
-    return { model: this.gpuModel, vertexAo: this.maskData.vertexAo, camera: this.camera, params, time: this.time, scene, environment, floor, transparent: this.options.alpha ?? false, width, height };
+    const noiseVolume = this.noiseVolumeFor(params);
+    return { model: this.gpuModel, vertexAo: this.maskData.vertexAo, noiseVolume, camera: this.camera, params, time: this.time, scene, environment, floor, transparent: this.options.alpha ?? false, width, height };
+  }
+
+  private noiseVolumeFor(params: Readonly<Params>): NoiseVolume | null {
+    if (params.noiseQuality === 'exact') return null;
+    return (this.noiseVolume ??= new NoiseVolume(this.gl, this.renderer.programs));
   }
 
   private environmentFor(params: Readonly<Params>): Environment | null {
@@ -383,6 +395,7 @@ export class App {
       contextLost: this.lost,
       environmentBuildMs: this.environment?.buildMs ?? null,
       floorBakeMs: this.floor?.bakeMs ?? null,
+      noiseVolume: this.noiseVolume?.info ?? null,
       ...this.maskData.info(),
       pending: this.scheduled !== 0 || this.busy > 0 || this.maskData.busy,
     };
@@ -440,6 +453,7 @@ export class App {
       this.water = null;
       this.environment = null;
       this.floor = null;
+      this.noiseVolume = null;
     };
     const onRestored = (): void => {
       this.lost = false;
@@ -468,6 +482,7 @@ export class App {
     this.water?.dispose();
     this.environment?.dispose();
     this.floor?.dispose();
+    this.noiseVolume?.dispose();
     this.renderer.dispose();
   }
 }

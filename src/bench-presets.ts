@@ -3,12 +3,12 @@
 import type { Params } from './params/schema';
 import type { Defines } from './render/program-cache';
 
-/** The contract's four (v1.1 adds studio), plus Patina's own `water` (the 512 × 512 animated grid of the water study) and `masks`. */
+/** The contract's four (v1.1 adds studio), plus Patina's own `water` (the 512 × 512 animated grid of the water study), `masks` and `corrosion-fast`. */
 /** Grid of the water bench preset (?waterRes= overrides it, for scaling runs). */
 // From the page URL, so only a cast here: store.set checks it against the schema and the bench refuses a bad one.
 const BENCH_WATER_RESOLUTION = (new URLSearchParams(location.search).get('waterRes') ?? '512') as Params['waterResolution'];
 
-export type BenchPreset = 'flat' | 'pbr' | 'corrosion' | 'masks' | 'water' | 'studio';
+export type BenchPreset = 'flat' | 'pbr' | 'corrosion' | 'corrosion-fast' | 'masks' | 'water' | 'studio';
 
 /** The contract's plain metal: albedo 0.9 linear ≈ sRGB #f3f3f3, metallic 1, roughness 0.35. */
 const CONTRACT_METAL: Partial<Params> = {
@@ -59,6 +59,10 @@ export function benchPresetParams(preset: BenchPreset): Partial<Params> {
         roughnessContrast: 0.5,
         roughnessBias: 0.5,
       };
+    case 'corrosion-fast':
+      // Patina's own: `corrosion` with the fast noise (noiseQuality=fast: each octave one lookup in the
+      // tiled noise volume, baked at start-up). Its ratio to pbr in one run is the fast path's cost.
+      return { ...benchPresetParams('corrosion'), noiseQuality: 'fast' };
     case 'masks':
       // Patina's own: `corrosion` with a placement mask on each of its layers (pits in the
       // cavities, the dirt facing up, the worn roughness on the edges), the mask data computed
@@ -68,7 +72,7 @@ export function benchPresetParams(preset: BenchPreset): Partial<Params> {
       // play: false — the page's own clock stands still; renderFrames() advances t by 1/60 per frame.
       return { materialOverride: true, metallic: 0, roughness: 0.08, study: 'water', waterResolution: BENCH_WATER_RESOLUTION, octaves: 4, frequency: 3, play: false };
     default:
-      throw new Error(`unknown bench preset "${String(preset)}" (flat, pbr, corrosion, masks, studio or water)`);
+      throw new Error(`unknown bench preset "${String(preset)}" (flat, pbr, corrosion, corrosion-fast, masks, studio or water)`);
   }
 }
 

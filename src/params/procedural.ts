@@ -66,6 +66,16 @@ const NOISE = [
     doc: 'Fades out octaves finer than a pixel, so a distant or dense mesh does not fill with speckle. Turn off to see the aliasing it prevents.',
   },
   {
+    id: 'noiseQuality', group: 'Noise', label: 'Noise quality', type: 'enum', default: 'exact', define: 'NOISE_QUALITY',
+    proceduralOnly: true,
+    options: [
+      { value: 'exact', label: 'Exact (computed)' },
+      { value: 'fast', label: 'Fast (tiled volume)' },
+      { value: 'tiled-exact', label: 'Fast pattern, computed (reference)' },
+    ],
+    doc: 'Exact computes Perlin noise per pixel, the thesis\' pattern bit for bit. Fast reads each octave from a small tiled volume of precomputed noise and its gradient (one texture lookup per octave): a different pattern with the same look and statistics, about twice as cheap here and far cheaper on a real GPU. Its finest detail repeats every few hundredths of the model, which can show on large flat faces. "Fast pattern, computed" evaluates the fast pattern exactly instead of reading it, to show what the lookup table costs in accuracy (nothing visible).',
+  },
+  {
     id: 'marbleAxis', group: 'Noise', label: 'Marble axis', type: 'enum', default: 'x', define: 'MARBLE_AXIS',
     proceduralOnly: true,
     options: [

@@ -8,7 +8,7 @@ import { createImageTexture } from '../gl/texture';
 import { mat3 } from 'gl-matrix';
 import type { MaskGeometry } from '../masks/mesh-analysis';
 import { remapPrimitive, type MaskedArrays } from '../masks/remap';
-import { positionBox } from '../gltf/position-box';
+import { positionBox, type Box } from '../gltf/position-box';
 
 /** Attribute locations of the placement-mask data (mesh.vert.glsl; 0–5 are the glTF attributes). */
 export const MASK_ATTRIBUTES = { vertexMasks: 6, convexEdges: 7, concaveEdges: 8 } as const;
@@ -129,8 +129,12 @@ export class GpuModel {
       });
     }
     const box = positionBox(asset.primitives.map((p) => p.positions));
+    this.box = box;
     this.heightRange = box ? [box.min[1], box.max[1]] : [-1, 1];
   }
+
+  /** The box of every position (normalised model space); null without positions. */
+  readonly box: Box | null;
 
   /** Lowest and highest y of the model (normalised model space): the height mask's ends. */
   readonly heightRange: [number, number];

@@ -27,9 +27,23 @@ export function withDerivedDefines(d: Defines): Defines {
     return out;
   }
   out.PROCEDURAL = true;
+  qualityDefines(out);
   placementDefines(out);
   if (out.BUMP_LAYER === true && (out.BUMP_METHOD ?? ENUM_CONSTANTS.BUMP_METHOD_ANALYTIC) === ENUM_CONSTANTS.BUMP_METHOD_ANALYTIC) out.NOISE_GRADIENT = true;
   return out;
+}
+
+/**
+ * NOISE_QUALITY becomes NOISE_TILED (the field read from the tiled volume: fast, tiled-exact) and
+ * TILED_REFERENCE (tiled-exact: the same pattern computed), so the exact variants of every quality
+ * are one program.
+ */
+function qualityDefines(out: Defines): void {
+  const quality = out.NOISE_QUALITY ?? ENUM_CONSTANTS.NOISE_QUALITY_EXACT;
+  delete out.NOISE_QUALITY;
+  if (quality === ENUM_CONSTANTS.NOISE_QUALITY_EXACT) return;
+  out.NOISE_TILED = true;
+  if (quality === ENUM_CONSTANTS.NOISE_QUALITY_TILED_EXACT) out.TILED_REFERENCE = true;
 }
 
 /** Each layer's switch and the define of the placement mask it picks (schema: params/placement.ts). */
@@ -43,7 +57,10 @@ const LAYER_MASKS: readonly (readonly [layer: string, mask: string])[] = [
 ];
 
 /** Schema defines this module replaces by others (a layer's *_MASK becomes *_MASK_OF and *_MASK_NOT). */
-export const REWRITTEN_DEFINES: ReadonlyMap<string, string> = new Map(LAYER_MASKS.map(([, mask]) => [mask, `${mask}_OF`]));
+export const REWRITTEN_DEFINES: ReadonlyMap<string, string> = new Map([
+  ...LAYER_MASKS.map(([, mask]): [string, string] => [mask, `${mask}_OF`]),
+  ['NOISE_QUALITY', 'NOISE_TILED'],
+]);
 
 /** The option values of the layer masks, by index (every *_MASK enum shares them: MASK_* constants). */
 const MASK_VALUES: readonly string[] = (PARAMS.find((p) => p.define === 'DIRT_MASK') as EnumParam).options.map((o) => o.value);

@@ -5,7 +5,7 @@
 
 import { mat3, mat4, vec3 } from 'gl-matrix';
 import type { OrbitCamera } from '../scene/camera';
-import { str, type Params } from '../params/schema';
+import { num, str, type Params } from '../params/schema';
 import { ShaderError } from '../gl/program';
 import { ProgramCache, Program, type Defines } from './program-cache';
 import type { GpuMaterial, GpuModel, GpuPrimitive, GpuTexture } from './gpu-model';
@@ -18,6 +18,8 @@ import type { StudyScene } from './water-scene';
 import type { Environment } from './environment/environment';
 import type { Floor } from './floor/floor';
 import { shadingReadsVertexAo, type ModelVertexAo, type VertexAoMap } from './masks/model-ao';
+import { bindNoiseVolumeUnit, type NoiseVolume } from './noise-volume/noise-volume';
+import { tileCellsFor } from './noise-volume/tiled-noise';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
@@ -53,6 +55,8 @@ export interface Frame {
   /** The model's per-vertex AO maps (render/masks), bound per primitive under HAS_VERTEX_AO when the
    *  shading reads them (shadingReadsVertexAo); absent: none. */
   vertexAo?: ModelVertexAo | null;
+  /** The fast noise's tiled volume, read under noiseQuality = fast; absent or failed: the exact noise. */
+  noiseVolume?: NoiseVolume | null;
   /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
   transparent: boolean;
   width: number;
@@ -88,6 +92,8 @@ interface FrameInputs {
   /** The drawn model's lowest and highest y (normalised model space): the height mask's ends. */
   heightRange: readonly [number, number];
   vertexAo: ModelVertexAo | null;
+  /** The fast noise's volume when this frame reads it. */
+  noiseVolume: NoiseVolume | null;
   /** Programs whose frame-wide uniforms are already set this frame. */
   uploaded: Set<Program>;
   shaderError: string | null;
@@ -140,21 +146,25 @@ export class Renderer {
     environment: Environment | null,
     uniforms: readonly FrameUniform[] = frameUniforms(params),
     vertexAo: ModelVertexAo | null = null,
+    noiseVolume: NoiseVolume | null = null,
   ): FrameInputs {
     const defines = { ...paramDefines(params), ...this.options.extraDefines };
     // No maps (none, not built, or failed): the constant ambient term.
     if (!environment) defines.ENVIRONMENT = ENUM_CONSTANTS.ENVIRONMENT_NONE;
+    // No volume (exact asked for, or its bake failed): the computed noise.
+    if (!noiseVolume) defines.NOISE_QUALITY = ENUM_CONSTANTS.NOISE_QUALITY_EXACT;
     const b = model?.asset.bounds;
     // A model collapsed to a point was only centred, not scaled (gltf/normalise.ts).
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
     const heightRange = model?.heightRange ?? [-1, 1];
     if (!shadingReadsVertexAo(params)) vertexAo = null;
-    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, uploaded: new Set(), shaderError: null };
+    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, noiseVolume, uploaded: new Set(), shaderError: null };
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
-  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null, vertexAo: ModelVertexAo | null = null): void {
-    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null, undefined, vertexAo);
+  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null, vertexAo: ModelVertexAo | null = null, noiseVolume: NoiseVolume | null = null): void {
+    const volume = this.prepareNoiseVolume(noiseVolume, params, model).volume;
+    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null, undefined, vertexAo, volume);
     for (const prim of model.primitives) this.programFor(prim, inputs);
   }
 
@@ -165,6 +175,7 @@ export class Renderer {
     const floor = frame.floor && frame.model && !frame.scene ? frame.floor : null;
     const floorError = floor?.prepare(frame.model!) ?? null; // bakes into its own targets too
     const environment = lighting?.ready ? frame.environment : null;
+    const noise = this.prepareNoiseVolume(frame.noiseVolume ?? null, params, frame.model);
     gl.viewport(0, 0, width, height);
     const bg = hexToSrgb(str(params, 'background'));
     if (frame.transparent) gl.clearColor(0, 0, 0, 0);
@@ -175,8 +186,9 @@ export class Renderer {
     const prepared = frame.scene?.prepare(params, frame.time, uniforms);
     const model = prepared ? prepared.model : frame.model;
     // The study's own scene (the water grid) has no AO maps.
-    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null));
-    inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? floorError?.message ?? null;
+    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null), noise.volume);
+    inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? floorError?.message ?? noise.error?.message ?? null;
+    noise.volume?.bind();
     const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
     if (!model) return stats;
 
@@ -223,6 +235,13 @@ export class Renderer {
     return stats;
   }
 
+  /** The noise volume this frame reads (baked for the model first): null unless noiseQuality is fast and it baked. */
+  private prepareNoiseVolume(volume: NoiseVolume | null, params: Readonly<Params>, model: GpuModel | null): { volume: NoiseVolume | null; error: ShaderError | null } {
+    if (!volume || params.noiseQuality === 'exact') return { volume: null, error: null };
+    const error = volume.prepare(tileCellsFor(model?.box ?? null, params.noiseSpace));
+    return { volume: error ? null : volume, error };
+  }
+
   /** The primitive's program under this frame's defines; on a compile error, its last good one. */
   private programFor(prim: GpuPrimitive, inputs: FrameInputs): Program | null {
     // The primitive's own state is part of its variant: its AO map and its mask data arrive after the first frames.
@@ -258,6 +277,8 @@ export class Renderer {
     gl.uniform2fv(program.location('u_modelHeightRange'), inputs.heightRange);
     inputs.scene?.bind(program);
     inputs.environment?.bind(program);
+    bindNoiseVolumeUnit(gl, program);
+    inputs.noiseVolume?.uploadOffsets(program, num(inputs.params, 'noiseSeed'));
     uploadFrameUniforms(gl, program, inputs.uniforms);
   }
 

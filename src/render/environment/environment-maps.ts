@@ -131,7 +131,7 @@ function drawFaces(gl: WebGL2RenderingContext, program: Program, cube: WebGLText
 }
 
 /** Runs `draw` with a temporary framebuffer bound and depth/blend off; restores the caller's framebuffer and viewport. */
-function withTarget(gl: WebGL2RenderingContext, draw: () => void): void {
+export function withTarget(gl: WebGL2RenderingContext, draw: () => void): void {
   const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
   const viewport = gl.getParameter(gl.VIEWPORT) as Int32Array;
   const depth = gl.isEnabled(gl.DEPTH_TEST);

@@ -4,8 +4,10 @@
 //   bumpThreshold(t)              t with BUMP_THRESHOLD, else 1e9 (no clamp: every point bumped)
 //   bumpHeight(f, t)              (h, grad h) from the field's fractal f = (value, gradient),
 //                                 negated with BUMP_INVERT (pits become ridges)
-//   bumpHeightAt(q, np, fp, t)    h alone at another point q (a fresh value-only field)
-//   bumpedNormal(N, P, p, h, np, fp, t, strength)
+//   bumpHeightAt(q, np, fp, t, volume, tileOffsets)
+//                                 h alone at another point q (a fresh value-only field,
+//                                 material/field-sample.glsl: exact, or from the fast noise volume)
+//   bumpedNormal(N, P, p, h, np, fp, t, strength, volume, tileOffsets)
 //                                 BUMP_METHOD_THESIS: the thesis' four screen-space neighbours
 //                                 p -/+ dFdx(p), p -/+ dFdy(p) (four more field evaluations);
 //                                 otherwise the analytic gradient, taken through the screen
@@ -17,7 +19,7 @@
 #ifndef BUMP_PROCEDURAL_BUMP_GLSL
 #define BUMP_PROCEDURAL_BUMP_GLSL
 
-#include "noise/field.glsl"
+#include "material/field-sample.glsl"
 #include "bump/height.glsl"
 #include "bump/perturb.glsl"
 
@@ -37,16 +39,17 @@ vec4 bumpHeight(vec4 fractalValue, float threshold) {
   return height;
 }
 
-float bumpHeightAt(vec3 q, NoiseParams np, float footprint, float threshold) {
-  return bumpHeight(fieldFractal(noiseFieldValue(q, np, footprint), BUMP_FRACTAL), threshold).x;
+float bumpHeightAt(vec3 q, NoiseParams np, float footprint, float threshold, TILED_NOISE_PARAMS) {
+  return bumpHeight(fieldFractal(sampleNoiseFieldValue(q, np, footprint, volume, tileOffsets), BUMP_FRACTAL), threshold).x;
 }
 
-vec3 bumpedNormal(vec3 N, vec3 P, vec3 p, vec4 height, NoiseParams np, float footprint, float threshold, float strength) {
+vec3 bumpedNormal(vec3 N, vec3 P, vec3 p, vec4 height, NoiseParams np, float footprint, float threshold, float strength,
+                  TILED_NOISE_PARAMS) {
 #if BUMP_METHOD == BUMP_METHOD_THESIS
-  float hl = bumpHeightAt(p - dFdx(p), np, footprint, threshold);
-  float hr = bumpHeightAt(p + dFdx(p), np, footprint, threshold);
-  float hd = bumpHeightAt(p - dFdy(p), np, footprint, threshold);
-  float hu = bumpHeightAt(p + dFdy(p), np, footprint, threshold);
+  float hl = bumpHeightAt(p - dFdx(p), np, footprint, threshold, volume, tileOffsets);
+  float hr = bumpHeightAt(p + dFdx(p), np, footprint, threshold, volume, tileOffsets);
+  float hd = bumpHeightAt(p - dFdy(p), np, footprint, threshold, volume, tileOffsets);
+  float hu = bumpHeightAt(p + dFdy(p), np, footprint, threshold, volume, tileOffsets);
   return bumpNormalThesis(N, P, p, hl, hr, hd, hu, strength);
 #elif NOISE_SPACE == NOISE_SPACE_UV
   return bumpNormalSurfaceGradient(N, P, dot(height.yzw, dFdx(p)), dot(height.yzw, dFdy(p)), strength);

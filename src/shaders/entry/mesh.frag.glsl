@@ -132,6 +132,10 @@ uniform float u_persistence;
 uniform float u_lacunarity;
 uniform float u_marbleFrequency;
 uniform float u_marbleDistortion;
+// The fast noise's tiled volume and each octave's offset in it (render/noise-volume/; unused,
+// and the volume unbound, when the noise is computed).
+uniform highp sampler3D u_noiseVolume;
+uniform vec3 u_noiseTileOffsets[NOISE_MAX_OCTAVES];
 uniform vec3 u_dirtColor;
 uniform float u_dirtAmount, u_dirtContrast, u_dirtBias;
 uniform float u_roughnessTarget;
@@ -324,7 +328,7 @@ void main() {
   np.marbleFrequency = u_marbleFrequency;
   np.marbleDistortion = u_marbleDistortion;
   np.seed = u_noiseSeed; // a lattice shift inside the hash (noise/field.glsl), not an offset of p
-  NoiseField field = sampleNoiseField(p, np, footprint);
+  NoiseField field = sampleNoiseField(p, np, footprint, u_noiseVolume, u_noiseTileOffsets);
 
   PlacementMasks placed = placement(field);
   LayerMasks masks = layerMasks(placed);
@@ -333,7 +337,7 @@ void main() {
   vec4 heightSource = fieldFractal(field, BUMP_FRACTAL);
   vec4 height = bumpHeight(heightSource, threshold);
 #ifdef BUMP_LAYER
-  s.N = normalize(mix(s.N, bumpedNormal(s.N, v_worldPosition, p, height, np, footprint, threshold, u_bumpStrength), masks.bump));
+  s.N = normalize(mix(s.N, bumpedNormal(s.N, v_worldPosition, p, height, np, footprint, threshold, u_bumpStrength, u_noiseVolume, u_noiseTileOffsets), masks.bump));
 #endif
   float relief = applyRelief(s, heightSource.x, threshold, reliefLayer(), masks.relief);
 

@@ -10,8 +10,13 @@
 //   noiseFootprint(p)                      one pixel's size in the space of p with BAND_LIMIT
 //                                          (max of the two screen derivatives), else 0 (off)
 //   marbleAxis()                           the unit axis MARBLE_AXIS selects
-//   sampleNoiseField(p, np, footprint)     the field with its analytic gradients where
-//                                          NOISE_GRADIENT asks for them, else values only
+//   sampleNoiseField(p, np, footprint, volume, tileOffsets)
+//                                          the field with its analytic gradients where
+//                                          NOISE_GRADIENT asks for them, else values only;
+//                                          computed (noiseQuality exact) or read from the
+//                                          tiled noise volume (NOISE_TILED, noise/tiled.glsl)
+//   sampleNoiseFieldValue(p, np, footprint, volume, tileOffsets)
+//                                          values only (the thesis bump's neighbours)
 // Reference: noise/field.glsl; band-limiting after Norton, Rockwood and Skolmoski, "Clamping",
 //   SIGGRAPH 1982 (see noise/fractal.glsl).
 
@@ -48,9 +53,28 @@ vec3 marbleAxis() {
 #endif
 }
 
-NoiseField sampleNoiseField(vec3 p, NoiseParams np, float footprint) {
-#ifdef NOISE_GRADIENT
+// The tiled volume and its per-octave offsets (render/noise-volume/), in the parameter lists of the
+// functions that pass them on; unused (and the volume unbound) when the noise is computed.
+#define TILED_NOISE_PARAMS highp sampler3D volume, vec3 tileOffsets[NOISE_MAX_OCTAVES]
+
+// The field at p: exact (computed) or, with NOISE_TILED (noiseQuality fast or tiled-exact),
+// from the tiled `volume`.
+NoiseField sampleNoiseField(vec3 p, NoiseParams np, float footprint, TILED_NOISE_PARAMS) {
+#if defined(NOISE_TILED) && defined(NOISE_GRADIENT)
+  return tiledNoiseField(volume, tileOffsets, p, np, footprint);
+#elif defined(NOISE_TILED)
+  return tiledNoiseFieldValue(volume, tileOffsets, p, np, footprint);
+#elif defined(NOISE_GRADIENT)
   return noiseField(p, np, footprint);
+#else
+  return noiseFieldValue(p, np, footprint);
+#endif
+}
+
+// Values only, at another point (the thesis bump's neighbours).
+NoiseField sampleNoiseFieldValue(vec3 p, NoiseParams np, float footprint, TILED_NOISE_PARAMS) {
+#ifdef NOISE_TILED
+  return tiledNoiseFieldValue(volume, tileOffsets, p, np, footprint);
 #else
   return noiseFieldValue(p, np, footprint);
 #endif

@@ -36,6 +36,10 @@
 //   NoiseField noiseField(vec3 p, NoiseParams np, float footprint)      value + gradient
 //   NoiseField noiseFieldValue(vec3 p, NoiseParams np, float footprint) value only (.x),
 //                                                                       gradients left 0
+//   NoiseField tiledNoiseField(sampler3D volume, vec3 tileOffsets[8], vec3 p, NoiseParams np,
+//                              float footprint)
+//   NoiseField tiledNoiseFieldValue(... same ...)
+//                                               the same from the tiled volume (fast noise)
 //   vec4 fieldFractal(NoiseField f, int kind)   kind 0 turbulence, 1 fBm, 2 marble
 //
 // Reference: K. Perlin, "An image synthesizer", SIGGRAPH 1985 (turbulence, marble);
@@ -90,6 +94,24 @@ NoiseField noiseFieldValue(vec3 p, NoiseParams np, float footprint) {
   float m = marbleValue(sums.x, p, np.marbleAxis, np.marbleFrequency, np.marbleDistortion);
   return NoiseField(vec4(sums.x, 0.0, 0.0, 0.0), vec4(sums.y, 0.0, 0.0, 0.0), vec4(m, 0.0, 0.0, 0.0));
 }
+
+#ifdef NOISE_TILED
+// The same field from the tiled noise volume (noise/tiled.glsl: noiseQuality = fast): a new
+// pattern with the statistics of the exact one, one texture() per octave; tileOffsets carry the
+// seed (render/noise-volume/tiled-noise.ts). The value-only form drops the gradients' work.
+NoiseField tiledNoiseField(highp sampler3D volume, vec3 tileOffsets[NOISE_MAX_OCTAVES], vec3 p, NoiseParams np, float footprint) {
+  vec3 tileP = p * (TILED_TEXELS_PER_CELL / float(textureSize(volume, 0).x));
+  OctaveSums sums = tiledOctaveSums(volume, tileP, tileOffsets, np.frequency, np.amplitude, np.persistence, np.lacunarity,
+                                    footprint);
+  vec4 m = marbleGradient(sums.fbm, p, np.marbleAxis, np.marbleFrequency, np.marbleDistortion);
+  return NoiseField(sums.fbm, sums.turbulence, m);
+}
+
+NoiseField tiledNoiseFieldValue(highp sampler3D volume, vec3 tileOffsets[NOISE_MAX_OCTAVES], vec3 p, NoiseParams np, float footprint) {
+  NoiseField f = tiledNoiseField(volume, tileOffsets, p, np, footprint);
+  return NoiseField(vec4(f.fbm.x, 0.0, 0.0, 0.0), vec4(f.turbulence.x, 0.0, 0.0, 0.0), vec4(f.marble.x, 0.0, 0.0, 0.0));
+}
+#endif // NOISE_TILED
 
 vec4 fieldFractal(NoiseField f, int kind) {
   return kind == FRACTAL_TURBULENCE ? f.turbulence : (kind == FRACTAL_FBM ? f.fbm : f.marble);

@@ -79,6 +79,7 @@
 #define NOISE_FRACTAL_GLSL
 
 #include "noise/perlin.glsl"
+#include "noise/tiled.glsl"
 
 #define NOISE_MAX_OCTAVES 8
 
@@ -122,6 +123,14 @@ vec2 octaveSums(vec3 p, float frequency, float amplitude, float persistence, flo
   return sum;
 }
 
+// Octave i's share of fBm and turbulence, from its noise n = (value, gradient in lattice units).
+void addOctave(inout OctaveSums r, vec4 n, float f, float aw)
+{
+  vec4 term = aw * vec4(n.x, f * n.yzw);
+  r.fbm += term;
+  r.turbulence += sign(n.x) * term;
+}
+
 // fBm and turbulence with their gradients.
 OctaveSums octaveSumsGrad(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves,
                           float footprint, NoiseLattice lattice)
@@ -130,16 +139,95 @@ OctaveSums octaveSumsGrad(vec3 p, float frequency, float amplitude, float persis
   float f = frequency;
   float a = amplitude;
   for (int i = 0; i < octaves; ++i) {
-    float w = octaveWeight(f, footprint);
-    vec4 n = cnoiseGrad(f * p + lattice.phase, lattice.shift);
-    vec4 term = (a * w) * vec4(n.x, f * n.yzw);
-    r.fbm += term;
-    r.turbulence += sign(n.x) * term;
+    addOctave(r, cnoiseGrad(f * p + lattice.phase, lattice.shift), f, a * octaveWeight(f, footprint));
     f *= lacunarity;
     a *= persistence;
   }
   return r;
 }
+
+// The tiled loop's sums, of texels still packed (noise/tiled.glsl): a texel decodes affinely,
+// n = 2 R t - R, so sum_i w_i n_i = 2 R sum_i w_i t_i - R sum_i w_i, decoded once after the loop
+// (P_i^-1 of the constant (1, 1, 1) is itself). Measured on the benchmark's corrosion-fast: the
+// frame's cost was in this per-octave arithmetic, not in the lookups (4 octaves without the
+// texture() calls cost as much as with them).
+// Weighted sums of packed texels: fbm = sum (w t.r, w f m P^-1(t.gba)), turbulence = sum (w |n|,
+// sign(n) w f m P^-1(t.gba)), bias = sum (w, w f m, sign(n) w f m) for the decode.
+struct PackedOctaveSums {
+  vec4 fbm;
+  vec4 turbulence;
+  vec3 bias;
+};
+
+void addTiledTexel(inout PackedOctaveSums s, vec4 texel, float f, float weight, int octave)
+{
+  float n = texel.r * (2.0 * TILED_VALUE_RANGE) - TILED_VALUE_RANGE;
+  float slope = weight * f * octaveMirror(octave);
+  float turbulenceSlope = sign(n) * slope;
+  vec3 g = unpermuteOctaveAxes(texel.gba, octave);
+  s.fbm += vec4(weight * texel.r, slope * g);
+  s.turbulence += vec4(weight * abs(n), turbulenceSlope * g);
+  s.bias += vec3(weight, slope, turbulenceSlope);
+}
+
+OctaveSums unpackOctaveSums(PackedOctaveSums s)
+{
+  vec4 fbm = vec4(2.0 * TILED_VALUE_RANGE * s.fbm.x - TILED_VALUE_RANGE * s.bias.x,
+                  2.0 * TILED_GRADIENT_RANGE * s.fbm.yzw - TILED_GRADIENT_RANGE * s.bias.y);
+  vec4 turbulence = vec4(s.turbulence.x, 2.0 * TILED_GRADIENT_RANGE * s.turbulence.yzw - TILED_GRADIENT_RANGE * s.bias.z);
+  return OctaveSums(fbm, turbulence);
+}
+
+
+#ifdef NOISE_TILED // only the fast noise's programs (render/procedural-defines.ts), which define NOISE_OCTAVES
+
+// One octave of the tiled sums at frequency f, amplitude a; then f and a move to the next octave.
+void addTiledOctave(inout PackedOctaveSums s, highp sampler3D volume, vec3 tileP, vec3 tileOffset, int octave,
+                    inout float f, inout float a, float lacunarity, float persistence, float footprint)
+{
+  addTiledTexel(s, tiledTexel(volume, tileP, f, octave, tileOffset), f, a * octaveWeight(f, footprint), octave);
+  f *= lacunarity;
+  a *= persistence;
+}
+
+// The same sums from the tiled noise volume (noise/tiled.glsl: one texture() per octave), values
+// and gradients, for NOISE_OCTAVES octaves; a caller that reads only the values gets the
+// gradients' work removed as dead code. tileP = p / C (C the volume's cells per side),
+// tileOffsets[i] = octave i's offset. Written out octave by octave, not as a loop: SwiftShader's
+// compiler did not unroll this loop (the texture() inside), and the octave index then stayed a
+// variable, so the axis swizzle ran as integer arithmetic and selects (13 % of the frame).
+OctaveSums tiledOctaveSums(highp sampler3D volume, vec3 tileP, vec3 tileOffsets[NOISE_MAX_OCTAVES], float frequency,
+                           float amplitude, float persistence, float lacunarity, float footprint)
+{
+  PackedOctaveSums s = PackedOctaveSums(vec4(0.0), vec4(0.0), vec3(0.0));
+  float f = frequency;
+  float a = amplitude;
+  addTiledOctave(s, volume, tileP, tileOffsets[0], 0, f, a, lacunarity, persistence, footprint);
+#if NOISE_OCTAVES > 1
+  addTiledOctave(s, volume, tileP, tileOffsets[1], 1, f, a, lacunarity, persistence, footprint);
+#endif
+#if NOISE_OCTAVES > 2
+  addTiledOctave(s, volume, tileP, tileOffsets[2], 2, f, a, lacunarity, persistence, footprint);
+#endif
+#if NOISE_OCTAVES > 3
+  addTiledOctave(s, volume, tileP, tileOffsets[3], 3, f, a, lacunarity, persistence, footprint);
+#endif
+#if NOISE_OCTAVES > 4
+  addTiledOctave(s, volume, tileP, tileOffsets[4], 4, f, a, lacunarity, persistence, footprint);
+#endif
+#if NOISE_OCTAVES > 5
+  addTiledOctave(s, volume, tileP, tileOffsets[5], 5, f, a, lacunarity, persistence, footprint);
+#endif
+#if NOISE_OCTAVES > 6
+  addTiledOctave(s, volume, tileP, tileOffsets[6], 6, f, a, lacunarity, persistence, footprint);
+#endif
+#if NOISE_OCTAVES > 7
+  addTiledOctave(s, volume, tileP, tileOffsets[7], 7, f, a, lacunarity, persistence, footprint);
+#endif
+  return unpackOctaveSums(s);
+}
+
+#endif // NOISE_TILED
 
 float fbm(vec3 p, float frequency, float amplitude, float persistence, float lacunarity, int octaves)
 {

@@ -18,6 +18,8 @@ const ENGINE_UNIFORMS = new Set([
   'u_environmentSpecular', 'u_environmentMaxLod', 'u_brdfLut', 'u_environmentSh', 'u_environmentRotation',
   'u_face', 'u_size', 'u_source', 'u_sourceSize', 'u_levelRoughness', 'u_sampleCount', 'u_lod',
   'u_inverseViewProjection', 'u_viewport', 'u_backgroundLod',
+  // the fast noise (render/noise-volume/): its volume and offsets in the mesh, its bake pass
+  'u_noiseVolume', 'u_noiseTileOffsets', 'u_layer', 'u_cells',
   // the floor (render/floor/): its contact-shadow bake and blur, and its quad
   'u_modelHeightRange',
   'u_floor', 'u_shadowHeight', 'u_direction', 'u_radius', 'u_contactShadow',

@@ -6,7 +6,7 @@ describe('procedural defines', () => {
   it('the lists derived from the schema equal the hand-kept lists they replaced', () => {
     expect(LAYER_DEFINES).toEqual(['DIRT_LAYER', 'ROUGHNESS_LAYER', 'ALBEDO_LAYER', 'METALLIC_LAYER', 'BUMP_LAYER', 'RELIEF_LAYER']);
     expect([...PROCEDURAL_KEYS].sort()).toEqual([
-      'NOISE_SPACE', 'NOISE_OCTAVES', 'BAND_LIMIT', 'MARBLE_AXIS', 'DIRT_FRACTAL', 'ROUGHNESS_FRACTAL', 'ALBEDO_FRACTAL', 'METALLIC_FRACTAL',
+      'NOISE_SPACE', 'NOISE_OCTAVES', 'BAND_LIMIT', 'NOISE_QUALITY', 'MARBLE_AXIS', 'DIRT_FRACTAL', 'ROUGHNESS_FRACTAL', 'ALBEDO_FRACTAL', 'METALLIC_FRACTAL',
       'BUMP_FRACTAL', 'BUMP_THRESHOLD', 'BUMP_INVERT', 'BUMP_METHOD', 'DEBUG_VIEW', 'STUDY', 'WATER_NORMALS',
       'DIRT_MASK', 'ROUGHNESS_MASK', 'ALBEDO_MASK', 'METALLIC_MASK', 'BUMP_MASK', 'RELIEF_MASK', 'MASK_HEIGHT_FROM',
     ].sort());
@@ -50,5 +50,19 @@ describe('procedural defines', () => {
     expect(withDerivedDefines({ DEBUG_VIEW: C.DEBUG_VIEW_CURVATURE }).PLACEMENT_MASKS).toBe(true);
     expect(withDerivedDefines({ DEBUG_VIEW: C.DEBUG_VIEW_FBM }).PLACEMENT_MASKS).toBeUndefined();
     expect(withDerivedDefines({ HAS_MESH_MASKS: true }).HAS_MESH_MASKS, 'no procedural block').toBeUndefined();
+  });
+});
+
+describe('noise quality defines', () => {
+  const layer = { DIRT_LAYER: true, NOISE_OCTAVES: 4 };
+  it('exact compiles no tiled code; fast reads the volume; tiled-exact computes the same pattern', () => {
+    const exact = withDerivedDefines({ ...layer, NOISE_QUALITY: ENUM_CONSTANTS.NOISE_QUALITY_EXACT });
+    expect(exact.NOISE_TILED).toBeUndefined();
+    expect(exact.NOISE_QUALITY, 'rewritten: the exact variant of every quality is one program').toBeUndefined();
+    const fast = withDerivedDefines({ ...layer, NOISE_QUALITY: ENUM_CONSTANTS.NOISE_QUALITY_FAST });
+    expect(fast).toMatchObject({ NOISE_TILED: true });
+    expect(fast.TILED_REFERENCE).toBeUndefined();
+    expect(withDerivedDefines({ ...layer, NOISE_QUALITY: ENUM_CONSTANTS.NOISE_QUALITY_TILED_EXACT })).toMatchObject({ NOISE_TILED: true, TILED_REFERENCE: true });
+    expect(withDerivedDefines({ DIRT_LAYER: false, NOISE_QUALITY: ENUM_CONSTANTS.NOISE_QUALITY_FAST }).NOISE_TILED, 'nothing reads the noise').toBeUndefined();
   });
 });

@@ -56,3 +56,26 @@ function glslBody(name: string): string {
   const start = FRACTAL.indexOf(` ${name}(vec3 p`);
   return FRACTAL.slice(start, FRACTAL.indexOf('\n}\n', start));
 }
+
+describe('noise/tiled.glsl and the tiled octave sums', () => {
+  const TILED = sources['noise/tiled.glsl'];
+  it('is a guarded, function-only ASCII chunk', () => {
+    expectNoiseChunk('tiled', TILED, sources);
+  });
+
+  it('writes the tiled octaves out one by one for all eight octaves, each with a constant octave index', () => {
+    const body = stripComments(FRACTAL.slice(FRACTAL.indexOf('OctaveSums tiledOctaveSums('), FRACTAL.indexOf('return unpackOctaveSums(s);')));
+    expect(body).not.toMatch(/\bfor\s*\(/);
+    for (let i = 0; i < 8; i++) {
+      expect(body, `octave ${i}`).toContain(`addTiledOctave(s, volume, tileP, tileOffsets[${i}], ${i}, f, a,`);
+      if (i > 0) expect(body).toContain(`#if NOISE_OCTAVES > ${i}`);
+    }
+  });
+
+  it('maps a gradient back through the inverse of each octave axis permutation', () => {
+    // permute: xyz, yzx, zxy; the inverse must undo it: (q.yzx).zxy = q and (q.zxy).yzx = q.
+    const code = stripComments(TILED);
+    expect(code).toMatch(/axes == 1 \? q\.yzx : q\.zxy/);
+    expect(code).toMatch(/axes == 1 \? g\.zxy : g\.yzx/);
+  });
+});
