@@ -127,12 +127,14 @@ test('the page keeps drawing while the AO refines, and the AO view updates when 
   // The staircase (38k triangles) takes a few seconds of AO slices: enough to interact meanwhile.
   await boot(page, 'model=staircase&debugView=ao');
   expect(await page.evaluate(() => window.patina.info().aoProgress)).toBeLessThan(1);
-  // Move the camera and look two animation frames later (one AO slice each): the move is drawn
-  // while most of the AO is still to come (the staircase takes about seven slices).
+  // Move the camera and look one animation frame later (the app's frame callback, asked for by
+  // the move, runs before ours in that frame; one AO slice per frame): the move is drawn while
+  // most of the AO is still to come (the staircase takes about seven slices). Two frames left a
+  // loaded machine, whose boot had already used up five slices, at the last one.
   const during = await page.evaluate(async () => {
     const f0 = window.patina.info().framesDrawn;
     window.patina.camera({ yaw: 30 });
-    await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));
+    await new Promise((resolve) => requestAnimationFrame(resolve));
     return { ...window.patina.info(), drew: window.patina.info().framesDrawn > f0 };
   });
   expect(during.drew, 'the camera move was drawn').toBe(true);
