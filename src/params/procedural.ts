@@ -73,7 +73,7 @@ const NOISE = [
       { value: 'fast', label: 'Fast (tiled volume)' },
       { value: 'tiled-exact', label: 'Fast pattern, computed (reference)' },
     ],
-    doc: 'Exact computes Perlin noise per pixel, the thesis\' pattern bit for bit. Fast reads each octave from a small tiled volume of precomputed noise and its gradient (one texture lookup per octave): a different pattern with the same look and statistics; the noise costs about half as much here (the whole frame about three quarters) and far less on a real GPU. Its finest octave repeats every eighth of the model's size, which could show on large flat faces seen close up. "Fast pattern, computed" evaluates the fast pattern exactly instead of reading it, to show what the lookup table costs in accuracy (nothing visible).',
+    doc: 'Exact computes Perlin noise per pixel, the thesis\' pattern bit for bit. Fast reads each octave from a small tiled volume of precomputed noise and its gradient (one texture lookup per octave): a different pattern with the same look and statistics; the noise costs about half as much here (the whole frame about three quarters) and far less on a real GPU. Its finest octave repeats every eighth of the model\'s size, which could show on large flat faces seen close up. "Fast pattern, computed" evaluates the fast pattern exactly instead of reading it, to show what the lookup table costs in accuracy (nothing visible).',
   },
   {
     id: 'marbleAxis', group: 'Noise', label: 'Marble axis', type: 'enum', default: 'x', define: 'MARBLE_AXIS',
