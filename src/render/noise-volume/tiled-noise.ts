@@ -37,7 +37,7 @@ export function packTiledNoise(n: readonly number[]): number[] {
   });
 }
 
-/** The noise value and gradient a texel's bytes decode to (tiledNoiseGrad before the orientation). */
+/** The noise value and gradient a texel's bytes decode to (as the tiled sums decode them, before the octave's orientation). */
 export function unpackTiledNoise(bytes: ArrayLike<number>): number[] {
   return Array.from({ length: 4 }, (_, i) => ((2 * bytes[i]) / 255 - 1) * (i === 0 ? VALUE_RANGE : GRADIENT_RANGE));
 }

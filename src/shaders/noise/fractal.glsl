@@ -28,6 +28,10 @@
 //   float marbleValue   (float fbmValue, vec3 p, vec3 axis, float k, float s)
 //   vec4  marbleGradient(vec4 fbmGradient, vec3 p, vec3 axis, float k, float s)
 //   float octaveWeight(float frequency, float footprint)
+//   OctaveSums  tiledOctaveSums(sampler3D volume, vec3 tileP, vec3 tileOffsets[8], float frequency,
+//                               float amplitude, float persistence, float lacunarity, float footprint)
+//                 the same sums from the fast noise's tiled volume (noise/tiled.glsl) for
+//                 NOISE_OCTAVES octaves; only in programs with NOISE_TILED
 //   The value of the value-only loop equals .x of the gradient loop (same operations;
 //   bit-identical on SwiftShader). Thesis / CONTRACT.md section 7 parameters: frequency 4,
 //   amplitude 0.5, persistence 0.5, lacunarity 2, octaves 4: fbm(p, 4.0, 0.5, 0.5, 2.0, 4).

@@ -22,19 +22,21 @@
 //   of the same volume and the offset costs one add per component.
 // The octave loop (noise/fractal.glsl tiledOctaveSums) sums the texels still packed and decodes
 //   the sums once: a texel decodes affinely, n = 2 R t - R.
-// Reference (TILED_REFERENCE, from noiseQuality = tiled-exact): the same octaves with pnoiseGrad computed at the
-//   lookup point instead of read, i.e. without the trilinear interpolation and the 8-bit
+// Reference (TILED_REFERENCE, from noiseQuality = tiled-exact): the same octaves with
+//   pnoiseGrad computed at the lookup point instead of read, i.e. without the trilinear interpolation and the 8-bit
 //   rounding: the fast mode's own exact counterpart, against which its error is measured.
 // Tiling: each octave repeats every C / f_i (the finest of the default 4 octaves every 0.25
 //   normalised units at C = 8), which shows only as a texture-like repeat on large flat faces;
-//   the app picks C = 16 for flat models (render/noise-volume/tile-cells.ts).
+//   the app picks C = 16 for flat models and the UV noise space (tiled-noise.ts tileCellsFor).
 //
-// Signatures
-//   vec4 packTiledNoise(vec4 n)                          (value, gradient) -> the texel
-//   vec3 orientOctave(vec3 q, int octave)                the octave's axes (octave a constant)
-//   vec3 unorientGradient(vec3 g, int octave)            its inverse, for a gradient
-//   vec4 tiledNoiseGrad(highp sampler3D volume, float invCells, vec3 q, int octave, vec3 seedOffset)
-//     -> (value, d/dq): the octave's noise at lattice point q; invCells = 1 / C
+// Signatures (octave: a compile-time constant, the octaves being written out)
+//   vec4 encodeTiledNoise(vec4 n), packTiledNoise(vec4 n)
+//                           (value, gradient) -> texel; unclamped (the reference), clamped (the bake)
+//   vec3 permuteOctaveAxes(vec3 q, int octave), unpermuteOctaveAxes(vec3 g, int octave)
+//                           P_i and its inverse (for a gradient)
+//   float octaveMirror(int octave)                    m_i
+//   vec4 tiledTexel(sampler3D volume, vec3 tileP, float f, int octave, vec3 tileOffset)
+//                           the still-packed texel of the octave of frequency f at tileP = p / C
 //
 // References: S. Gustavson, "Simplex noise demystified" (2005) and "Efficient computational
 //   noise in GLSL" (JGT 2012) for the noise and texture-lookup noise; K. Perlin, "Improving
