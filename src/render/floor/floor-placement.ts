@@ -3,7 +3,7 @@
 // tall the slab is whose depth becomes the shadow (parts higher above the floor cast less).
 // Model space: the loader has normalised the model into its unit bounding sphere.
 
-import { positionBox } from '../../gltf/position-box';
+import type { Box } from '../../gltf/position-box';
 
 export interface FloorPlacement {
   /** Height of the floor plane (just under the lowest vertex, so the two never z-fight). */
@@ -22,9 +22,8 @@ const FLOOR_GAP = 1e-3;
 /** Margin around the footprint, so the blur (and its soft edge) stays inside the map. */
 const MARGIN = 0.35;
 
-/** The placement for the positions of every primitive (xyz triples, model space). */
-export function floorPlacement(positions: readonly ArrayLike<number>[]): FloorPlacement {
-  const box = positionBox(positions);
+/** The placement for the box of every position (model space; GpuModel.box); null: no positions. */
+export function floorPlacement(box: Box | null): FloorPlacement {
   if (!box) return { y: -1, centerX: 0, centerZ: 0, halfSize: 1, shadowHeight: 1 };
   const { min, max } = box;
   const footprint = Math.max(max[0] - min[0], max[2] - min[2]) / 2;

@@ -52,7 +52,7 @@ export class Floor {
     const t0 = performance.now();
     this.model = model;
     this.disposeShadow();
-    this.placement = floorPlacement(model.asset.primitives.map((p) => p.positions));
+    this.placement = floorPlacement(model.box); // the box GpuModel already measured
     const baked = bakeContactShadow(this.gl, this.programs, model, this.placement);
     if (baked instanceof ShaderError) this.error = baked;
     else {
