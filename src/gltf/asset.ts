@@ -2,6 +2,8 @@
 // It never touches GL, so it can be built and tested in Node and re-uploaded
 // after a WebGL context loss.
 
+import type { ChannelData } from '../anim/sampler';
+
 export type Vec2 = [number, number];
 export type Vec3 = [number, number, number];
 export type Vec4 = [number, number, number, number];
@@ -78,11 +80,96 @@ export interface PrimitiveDesc {
    */
   strip?: { triangles: number };
   material: number; // index into Asset.materials, -1 for the glTF default material
+  /** How the file's animations and skins move it; absent: it never moves (rest pose only). */
+  deform?: DeformDesc;
+}
+
+/**
+ * A primitive the file's animations or skin can move. The PrimitiveDesc's own arrays hold the
+ * rest pose (normalised model space), where the noise is evaluated; these arrays are what the
+ * vertex stage deforms each frame. Skinned: world = Σ wᵢ · jointWorldᵢ · inverseBindᵢ · local
+ * (the mesh node's own transform is ignored, glTF 2.0 §3.7.3); otherwise world = node · local.
+ */
+export interface DeformDesc {
+  /** The node that places the mesh, index into RigDesc.nodes. */
+  node: number;
+  /** Mesh-local base positions, normals and tangents, before morphing (vertex order as the PrimitiveDesc). */
+  positions: Float32Array;
+  normals: Float32Array;
+  tangents: Float32Array | null;
+  /** Morph targets: mesh-local deltas (null where a target leaves that attribute alone). */
+  targets: MorphTargetDesc[];
+  /** The node's default morph weights (else the mesh's): the rest pose's. */
+  weights: number[];
+  /** The skin, index into RigDesc.skins, or null. */
+  skin: number | null;
+  /** Four joints (indices into the skin's joint list) and weights per vertex: the four largest of every JOINTS_n/WEIGHTS_n set, renormalised. */
+  joints: Uint16Array | null;
+  jointWeights: Float32Array | null;
+}
+
+export interface MorphTargetDesc {
+  positions: Float32Array | null;
+  normals: Float32Array | null;
+  tangents: Float32Array | null;
+}
+
+/** A node of the scene graph with its default (unanimated) local transform. */
+export interface RigNode {
+  name: string;
+  parent: number; // -1 for a root
+  translation: Vec3;
+  rotation: Vec4; // xyzw
+  scale: Vec3;
+  /** The node's `matrix` when it has one: animations cannot target such a node. */
+  matrix: Float64Array | null;
+}
+
+export interface SkinDesc {
+  name: string;
+  /** Node indices of the joints. */
+  joints: number[];
+  /** One column-major 4×4 per joint (identity when the file gives none). */
+  inverseBind: Float32Array;
+}
+
+export interface AnimationClip {
+  name: string;
+  /** Seconds: the last key time over its channels. */
+  duration: number;
+  channels: ChannelData[];
+}
+
+/** What moves: the scene graph, its skins and its animations, and how world space maps to the normalised model space. */
+export interface RigDesc {
+  nodes: RigNode[];
+  skins: SkinDesc[];
+  clips: AnimationClip[];
+  /** normalised = (world − center) · scale (gltf/normalise.ts). */
+  normalisation: { center: Vec3; scale: number };
+}
+
+/** A point or line primitive: drawn in its material's base colour, never with procedural layers. */
+export interface LineSetDesc {
+  name: string;
+  topology: 'points' | 'lines';
+  positions: Float32Array; // normalised model space, like PrimitiveDesc
+  colors: Float32Array | null; // rgba, linear
+  uv0: Float32Array | null;
+  /** Point list, or line list (strips and loops unrolled into segment pairs). */
+  indices: Uint32Array;
+  material: number;
+  /** The node that places it when an animation moves that node (rigid motion only). */
+  node?: number;
 }
 
 export interface Asset {
   name: string; // file name or URL tail
   primitives: PrimitiveDesc[];
+  /** Point and line primitives (drawn without procedural layers). */
+  lines: LineSetDesc[];
+  /** Animations, skins and the scene graph they move; null when nothing in the file moves. */
+  rig: RigDesc | null;
   materials: MaterialDesc[];
   images: ImageDesc[];
   /** Original bounding sphere, before normalisation (model units). */

@@ -9,6 +9,8 @@ import { flatten } from './flatten';
 import { convertMaterials } from './materials';
 import { normalise } from './normalise';
 import { readDocument } from './read';
+import { readRig } from './rig';
+import { animatedExtent } from '../anim/extent';
 import type { OpenedSource } from './sources';
 import type { Progress } from './types';
 
@@ -23,12 +25,15 @@ export async function buildAsset(opened: OpenedSource, progress: Progress): Prom
   progress(0.85, 'Building meshes');
   await breathe();
   const { materials, images, index } = convertMaterials(doc, warnings);
-  const primitives = flatten(doc, name, index, warnings);
+  const rigInput = readRig(doc, warnings);
+  const { primitives, lines } = flatten(doc, name, index, warnings, rigInput);
   warnMissingUvSets(primitives, materials, warnings);
+  const rig = rigInput?.rig ?? null;
 
   progress(0.95, 'Centring model');
   await breathe();
-  const bounds = normalise(primitives);
+  const bounds = normalise([...primitives, ...lines], rig ? animatedExtent(rig, primitives, lines) : []);
+  if (rig) rig.normalisation = { center: bounds.center, scale: bounds.radius > 0 ? 1 / bounds.radius : 1 };
 
   let triangles = 0;
   let vertices = 0;
@@ -38,7 +43,7 @@ export async function buildAsset(opened: OpenedSource, progress: Progress): Prom
   }
   // Zero-area triangles draw nothing: showing them would replace the last model with an
   // empty picture (e.g. accessors without data, which glTF reads as zeros).
-  if (!primitives.some(hasVisibleTriangle)) {
+  if (!primitives.some(hasVisibleTriangle) && lines.length === 0) {
     throw new ModelError(
       name,
       bounds.radius === 0
@@ -48,7 +53,8 @@ export async function buildAsset(opened: OpenedSource, progress: Progress): Prom
     );
   }
   progress(1, 'Done');
-  return { name, primitives, materials, images, bounds, triangles, vertices, warnings };
+  for (const l of lines) vertices += l.positions.length / 3;
+  return { name, primitives, lines, rig: rig && (rig.clips.length || primitives.some((p) => p.deform)) ? rig : null, materials, images, bounds, triangles, vertices, warnings };
 }
 
 /** Whether the primitive has a triangle of non-zero area (positions already normalised to a unit sphere). */

@@ -1,12 +1,17 @@
-// Document → world-space triangle lists. Walks the scene graph, bakes every node transform
-// into the vertices (the renderer draws one model matrix for the whole asset), unrolls strips
-// and fans, dequantizes attributes, and computes normals the file does not provide.
+// Document → world-space triangle lists and point/line sets. Walks the scene graph, bakes every
+// node transform into the vertices (the renderer draws one model matrix for the whole asset),
+// unrolls strips, fans and line loops, dequantizes attributes, and computes normals the file does
+// not provide. A skinned mesh is baked in its rest pose (skinned with the default node
+// transforms); a primitive an animation moves also keeps its mesh-local data (DeformDesc).
 
 import type { Accessor, Document, Material, Mesh, Node, Primitive } from '@gltf-transform/core';
 import type { InstancedMesh, Visibility } from '@gltf-transform/extensions';
 import { mat3, mat4, quat } from 'gl-matrix';
 import { LIMITS, ModelError } from './asset';
-import type { PrimitiveDesc } from './asset';
+import type { DeformDesc, LineSetDesc, PrimitiveDesc } from './asset';
+import type { RigInput } from './rig';
+import { Pose } from '../anim/pose';
+import { deformVertices } from '../anim/deform';
 import {
   allFinite,
   computeNormals,
@@ -21,6 +26,9 @@ import {
   unrollStrip,
 } from './geometry';
 
+const POINTS = 0;
+const LINES = 1;
+const LINE_LOOP = 2;
 const TRIANGLES = 4;
 const TRIANGLE_STRIP = 5;
 const TRIANGLE_FAN = 6;
@@ -45,7 +53,10 @@ interface Decoded {
   uv1: Float32Array | null;
   colors: Float32Array | null;
   indices: Uint32Array;
-  targets: { positions: Float32Array | null; normals: Float32Array | null }[];
+  targets: { positions: Float32Array | null; normals: Float32Array | null; tangents: Float32Array | null }[];
+  /** Four joints and weights per vertex (JOINTS_n/WEIGHTS_n), or null without a skin. */
+  joints: Uint16Array | null;
+  jointWeights: Float32Array | null;
 }
 
 // Matrices in float64: a float32 product loses millimetres on models placed kilometres away.
@@ -130,6 +141,10 @@ function isDrawable(prim: Primitive): boolean {
   return (mode === TRIANGLES || mode === TRIANGLE_STRIP || mode === TRIANGLE_FAN) && !!prim.getAttribute('POSITION');
 }
 
+function isPointsOrLines(prim: Primitive): boolean {
+  return prim.getMode() < TRIANGLES && !!prim.getAttribute('POSITION');
+}
+
 /** Triangle count without decoding anything, for the size limits. */
 function countTriangles(prim: Primitive): number {
   const n = prim.getIndices()?.getCount() ?? prim.getAttribute('POSITION')!.getCount();
@@ -198,16 +213,122 @@ function decode(doc: Document, file: string, mesh: Mesh, prim: Primitive, warnin
   const targets = prim.listTargets().map((t) => {
     const p = t.getAttribute('POSITION');
     const n = t.getAttribute('NORMAL');
+    const tg = t.getAttribute('TANGENT');
     return {
       positions: p && p.getCount() === vertexCount ? readFloat(p) : null,
       normals: n && n.getCount() === vertexCount && normals ? readFloat(n) : null,
+      tangents: tg && tg.getCount() === vertexCount && tangents ? resize(readFloat(tg), tg.getElementSize(), 3, 0) : null,
     };
   });
+  const { joints, jointWeights } = readSkinAttributes(prim, vertexCount);
   const prims = mesh.listPrimitives();
   const name =
     (mesh.getName() || `mesh ${doc.getRoot().listMeshes().indexOf(mesh)}`) +
     (prims.length > 1 ? ` / primitive ${prims.indexOf(prim)}` : '');
-  return { name, label, positions, normals, tangents, uv0, uv1, colors, indices, targets };
+  return { name, label, positions, normals, tangents, uv0, uv1, colors, indices, targets, joints, jointWeights };
+}
+
+/** The four largest influences of every JOINTS_n / WEIGHTS_n set per vertex, renormalised (the vertex stage reads four). */
+function readSkinAttributes(prim: Primitive, vertexCount: number): { joints: Uint16Array | null; jointWeights: Float32Array | null } {
+  const sets: [Float32Array, Float32Array][] = [];
+  for (let k = 0; ; k++) {
+    const j = prim.getAttribute(`JOINTS_${k}`);
+    const w = prim.getAttribute(`WEIGHTS_${k}`);
+    if (!j || !w) break;
+    if (j.getCount() !== vertexCount || w.getCount() !== vertexCount) break;
+    sets.push([resize(readFloat(j), j.getElementSize(), 4, 0), resize(readFloat(w), w.getElementSize(), 4, 0)]);
+  }
+  if (!sets.length) return { joints: null, jointWeights: null };
+  const joints = new Uint16Array(vertexCount * 4);
+  const jointWeights = new Float32Array(vertexCount * 4);
+  const cj: number[] = [];
+  const cw: number[] = [];
+  for (let v = 0; v < vertexCount; v++) {
+    cj.length = 0;
+    cw.length = 0;
+    for (const [js, ws] of sets) {
+      for (let i = 0; i < 4; i++) {
+        const w = ws[v * 4 + i];
+        if (!(w > 0)) continue;
+        // Insert sorted by weight, keeping the four largest.
+        let at = cw.length;
+        while (at > 0 && cw[at - 1] < w) at--;
+        if (at >= 4) continue;
+        cw.splice(at, 0, w);
+        cj.splice(at, 0, js[v * 4 + i]);
+        if (cw.length > 4) {
+          cw.length = 4;
+          cj.length = 4;
+        }
+      }
+    }
+    const sum = cw.reduce((a, b) => a + b, 0);
+    for (let i = 0; i < cw.length; i++) {
+      joints[v * 4 + i] = cj[i];
+      jointWeights[v * 4 + i] = sum > 0 ? cw[i] / sum : 0;
+    }
+  }
+  return { joints, jointWeights };
+}
+
+/** Influences of joints the skin does not have (invalid, but seen) weigh nothing; the rest are renormalised. */
+function dropMissingJoints(d: DeformDesc, count: number, label: string, warnings: string[]): void {
+  const joints = d.joints!;
+  const w = d.jointWeights!;
+  let dropped = 0;
+  for (let v = 0; v < joints.length / 4; v++) {
+    let sum = 0;
+    for (let i = v * 4; i < v * 4 + 4; i++) {
+      if (joints[i] >= count && w[i] > 0) {
+        w[i] = 0;
+        joints[i] = 0;
+        dropped++;
+      }
+      sum += w[i];
+    }
+    if (sum > 0) for (let i = v * 4; i < v * 4 + 4; i++) w[i] /= sum;
+    else w[v * 4] = 1; // no influence left: follow the skin's first joint
+  }
+  if (dropped) warnings.push(`${label} names joints its skin does not have (${dropped} influence${dropped === 1 ? '' : 's'}); they were ignored.`);
+}
+
+/** A point or line primitive: positions, colours, UVs and a point list or segment-pair list. */
+function decodeLines(doc: Document, file: string, mesh: Mesh, prim: Primitive): Omit<LineSetDesc, 'material'> | null {
+  const label = primLabel(doc, mesh, prim);
+  const position = prim.getAttribute('POSITION')!;
+  const vertexCount = position.getCount();
+  const positions = readFloat(position);
+  if (!allFinite(positions)) throw new ModelError(file, `${label} has non-finite POSITION values (NaN or Infinity)`, 'INVALID');
+  const indexAccessor = prim.getIndices();
+  const raw = indexAccessor ? new Uint32Array(indexAccessor.getArray() ?? new Uint32Array(indexAccessor.getCount())) : sequentialIndices(vertexCount);
+  for (let i = 0; i < raw.length; i++) {
+    if (raw[i] >= vertexCount) {
+      throw new ModelError(file, `indices of ${label} contain ${raw[i]} at position ${i}, but it has only ${vertexCount} vertices`, 'OUT_OF_BOUNDS');
+    }
+  }
+  const mode = prim.getMode();
+  let indices: Uint32Array;
+  if (mode === POINTS) indices = raw;
+  else if (mode === LINES) indices = raw.subarray(0, raw.length - (raw.length % 2));
+  else {
+    // Strips and loops become segment pairs: one draw mode (gl.LINES) for every line set.
+    const closed = mode === LINE_LOOP && raw.length > 2;
+    const segments = Math.max(0, raw.length - 1) + (closed ? 1 : 0);
+    indices = new Uint32Array(segments * 2);
+    for (let i = 0; i < segments; i++) {
+      indices[i * 2] = raw[i];
+      indices[i * 2 + 1] = raw[(i + 1) % raw.length];
+    }
+  }
+  if (indices.length === 0) return null;
+  const c = prim.getAttribute('COLOR_0');
+  let colors = c && c.getCount() === vertexCount ? resize(readFloat(c), c.getElementSize(), 4, 1) : null;
+  if (colors) colors = colors.map((v) => (v < 0 ? 0 : v > 1 ? 1 : Number.isFinite(v) ? v : 1));
+  const t = prim.getAttribute('TEXCOORD_0');
+  const uv0 = t && t.getCount() === vertexCount ? finiteOrZero(resize(readFloat(t), t.getElementSize(), 2, 0)) : null;
+  const prims = mesh.listPrimitives();
+  const name = (mesh.getName() || `mesh ${doc.getRoot().listMeshes().indexOf(mesh)}`) + (prims.length > 1 ? ` / primitive ${prims.indexOf(prim)}` : '');
+  return { name, topology: mode === POINTS ? 'points' : 'lines', positions, colors, uv0, indices };
 }
 
 /** Default morph weights (node's, else mesh's) applied to the rest pose. */
@@ -304,32 +425,70 @@ function merge(copies: PrimitiveDesc[]): PrimitiveDesc {
 
 const fmt = (n: number) => n.toLocaleString('en-US');
 
+export interface Flattened {
+  primitives: PrimitiveDesc[];
+  lines: LineSetDesc[];
+}
+
+/** Mesh-local data of a primitive an animation moves (normals computed locally when the file has none). */
+function deformDesc(d: Decoded, node: number, weights: number[], skin: number | null): DeformDesc {
+  return {
+    node,
+    positions: d.positions,
+    normals: d.normals ?? computeNormals(d.positions, d.indices),
+    tangents: d.tangents,
+    targets: d.targets,
+    weights,
+    skin,
+    // Copies: the decoded primitive is shared by every node that places it, perhaps with other skins.
+    joints: skin === null ? null : (d.joints?.slice() ?? null),
+    jointWeights: skin === null ? null : (d.jointWeights?.slice() ?? null),
+  };
+}
+
+/**
+ * A skinned primitive's rest pose: skinned with the joints' default transforms (the mesh node's
+ * own transform does not apply to a skinned mesh, glTF 2.0 §3.7.3).
+ */
+function placeSkinned(file: string, d: Decoded, deform: DeformDesc, joints: Float32Array, material: number): PrimitiveDesc {
+  const n = d.positions.length / 3;
+  const positions = new Float32Array(n * 3);
+  const normals = new Float32Array(n * 3);
+  const tangents = d.tangents ? new Float32Array(n * 4) : undefined;
+  deformVertices(deform, deform.weights, IDENTITY32, joints, { positions, normals, tangents });
+  if (!allFinite(positions)) throw new ModelError(file, `the skin makes the POSITION values of ${d.label} non-finite`, 'INVALID');
+  return { name: d.name, positions, normals, tangents: tangents ?? null, uv0: d.uv0, uv1: d.uv1, colors: d.colors, indices: d.indices.slice(), material };
+}
+
+const IDENTITY32 = new Float32Array([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+
 export function flatten(
   doc: Document,
   file: string,
   materialIndex: Map<Material, number>,
   warnings: string[],
-): PrimitiveDesc[] {
+  rig: RigInput | null = null,
+): Flattened {
   const placements = collectPlacements(doc, warnings);
 
   // Count first, so an oversized file is refused before anything big is allocated.
   let triangles = 0;
   let vertices = 0;
-  let nonTriangle = 0;
+  let pointLine = 0;
   let noPosition = 0;
   const seen = new Set<Primitive>();
   for (const p of placements) {
     for (const prim of p.mesh.listPrimitives()) {
-      if (!isDrawable(prim)) {
-        if (!seen.has(prim)) {
-          if (prim.getMode() < TRIANGLES) nonTriangle++;
-          else noPosition++;
-        }
+      const position = prim.getAttribute('POSITION');
+      if (!position) {
+        if (!seen.has(prim)) noPosition++;
         seen.add(prim);
         continue;
       }
-      triangles += countTriangles(prim) * p.count;
-      vertices += prim.getAttribute('POSITION')!.getCount() * p.count;
+      if (isDrawable(prim)) triangles += countTriangles(prim) * p.count;
+      else if (!seen.has(prim)) pointLine++;
+      seen.add(prim);
+      vertices += position.getCount() * p.count;
     }
   }
   if (triangles > LIMITS.maxTriangles) {
@@ -338,40 +497,75 @@ export function flatten(
   if (vertices > LIMITS.maxVertices) {
     throw new ModelError(file, `has ${fmt(vertices)} vertices; Patina draws at most ${fmt(LIMITS.maxVertices)}`, 'TOO_LARGE');
   }
-  if (nonTriangle) {
-    warnings.push(`${nonTriangle} point/line primitive${nonTriangle === 1 ? '' : 's'} skipped (Patina draws triangles only).`);
-  }
   if (noPosition) {
     warnings.push(`${noPosition} primitive${noPosition === 1 ? '' : 's'} without a POSITION attribute skipped.`);
   }
 
+  // The default pose: skinned meshes are baked with it, and it is the rest pose of the noise.
+  const pose = rig ? new Pose(rig.rig) : null;
+  const restJoints = new Map<number, Float32Array>();
+  let instancedMoving = 0;
   const cache = new Map<Primitive, Decoded | null>();
+  const lineCache = new Map<Primitive, Omit<LineSetDesc, 'material'> | null>();
   const out: PrimitiveDesc[] = [];
+  const lines: LineSetDesc[] = [];
   for (const p of placements) {
     const weights = p.node?.getWeights().length ? p.node.getWeights() : p.mesh.getWeights();
+    const nodeIndex = p.node && rig ? (rig.index.get(p.node) ?? -1) : -1;
+    const skin = p.node?.getSkin() ?? null;
+    const skinIndex = skin && rig ? doc.getRoot().listSkins().indexOf(skin) : -1;
     for (const prim of p.mesh.listPrimitives()) {
-      if (!isDrawable(prim) || p.count === 0) continue;
+      if (p.count === 0) continue;
+      const material = prim.getMaterial();
+      const index = material ? (materialIndex.get(material) ?? -1) : -1;
+      if (isPointsOrLines(prim)) {
+        if (!lineCache.has(prim)) lineCache.set(prim, decodeLines(doc, file, p.mesh, prim));
+        const l = lineCache.get(prim);
+        if (!l) continue;
+        for (let i = 0; i < p.count; i++) {
+          const m = instanceMatrix(p, i);
+          const moving = p.count === 1 && nodeIndex >= 0 && rig!.movingNodes.has(nodeIndex);
+          lines.push({ ...l, positions: isIdentity(m) ? l.positions.slice() : transformPoints(l.positions, m), material: index, ...(moving ? { node: nodeIndex } : {}) });
+        }
+        continue;
+      }
+      if (!isDrawable(prim)) continue;
       if (!cache.has(prim)) cache.set(prim, decode(doc, file, p.mesh, prim, warnings));
       const d = cache.get(prim);
       if (!d) continue;
-      const material = prim.getMaterial();
-      const index = material ? (materialIndex.get(material) ?? -1) : -1;
+      const skinned = skinIndex >= 0 && !!d.joints && p.count === 1;
+      if (skinned) {
+        const s = rig!.rig.skins[skinIndex];
+        let joints = restJoints.get(skinIndex);
+        if (!joints) restJoints.set(skinIndex, (joints = pose!.jointMatrices(skinIndex)));
+        const deform = deformDesc(d, nodeIndex, weights, skinIndex);
+        dropMissingJoints(deform, s.joints.length, d.label, warnings);
+        const moves = s.joints.some((j) => rig!.movingNodes.has(j)) || rig!.morphNodes.has(nodeIndex);
+        const placed = placeSkinned(file, d, deform, joints, index);
+        out.push(moves ? { ...placed, deform } : placed);
+        continue;
+      }
+      const moves = nodeIndex >= 0 && (rig!.movingNodes.has(nodeIndex) || rig!.morphNodes.has(nodeIndex));
+      if (moves && p.count > 1) instancedMoving++;
       const copies = Array.from({ length: p.count }, (_, i) => place(file, d, instanceMatrix(p, i), weights, index));
       // GPU instances become one merged primitive: one draw call, not thousands.
-      out.push(copies.length === 1 ? copies[0] : merge(copies));
+      const placed = copies.length === 1 ? copies[0] : merge(copies);
+      out.push(moves && p.count === 1 ? { ...placed, deform: deformDesc(d, nodeIndex, weights, null) } : placed);
     }
   }
+  if (instancedMoving) warnings.push('Instanced meshes (EXT_mesh_gpu_instancing) are shown in their rest pose; their animation is not played.');
+  if (pointLine && out.length === 0 && lines.length) {
+    warnings.push('This file has only points and lines: the procedural layers apply to triangles, so they show nothing here.');
+  }
 
-  if (out.length === 0) {
+  if (out.length === 0 && lines.length === 0) {
     const meshes = doc.getRoot().listMeshes().length;
     let why: string;
     if (meshes === 0) why = 'has no meshes';
-    else if (nonTriangle && !noPosition) why = 'contains no triangles to draw (only points/lines)';
-    else if (noPosition && !nonTriangle) why = 'contains no triangles to draw (its primitives have no POSITION attribute)';
-    else if (nonTriangle || noPosition) why = 'contains no triangles to draw (only points/lines and primitives without positions)';
-    else if (placements.length === 0) why = 'contains no triangles to draw (no mesh is visible in its scene)';
-    else why = 'contains no triangles to draw (every triangle list is empty)';
+    else if (noPosition) why = 'contains nothing to draw (its primitives have no POSITION attribute)';
+    else if (placements.length === 0) why = 'contains nothing to draw (no mesh is visible in its scene)';
+    else why = 'contains nothing to draw (every triangle, line and point list is empty)';
     throw new ModelError(file, why, 'NO_TRIANGLES');
   }
-  return out;
+  return { primitives: out, lines };
 }

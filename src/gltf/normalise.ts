@@ -2,19 +2,21 @@
 // so the farthest vertex is at distance 1. Procedural noise is defined in this space, so it
 // looks the same on a 2 cm ring and a 200 m building.
 
-import type { PrimitiveDesc, Vec3 } from './asset';
+import type { Vec3 } from './asset';
 import { positionBox } from './position-box';
 
-/** Normalises positions in place; returns the original bounding sphere (model units). */
-export function normalise(primitives: PrimitiveDesc[]): { center: Vec3; radius: number } {
-  const box = positionBox(primitives.map((p) => p.positions));
+/**
+ * Normalises the position arrays in place; returns the original bounding sphere (model units).
+ * `extent`: more positions the sphere must hold (an animation's poses), not moved.
+ */
+export function normalise(primitives: readonly { positions: Float32Array }[], extent: readonly Float32Array[] = []): { center: Vec3; radius: number } {
+  const box = positionBox([...primitives.map((p) => p.positions), ...extent]);
   if (!box) return { center: [0, 0, 0], radius: 1 }; // no vertices at all
   const { min, max } = box;
   const center: Vec3 = [(min[0] + max[0]) / 2, (min[1] + max[1]) / 2, (min[2] + max[2]) / 2];
   // Radius from the actual vertices (not the box corner), so the model touches the unit sphere.
   let r2 = 0;
-  for (const p of primitives) {
-    const a = p.positions;
+  for (const a of [...primitives.map((p) => p.positions), ...extent]) {
     for (let i = 0; i < a.length; i += 3) {
       const dx = a[i] - center[0];
       const dy = a[i + 1] - center[1];

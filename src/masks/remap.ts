@@ -2,7 +2,7 @@
 // vertex source[i] (the first N are the input in order; the fresh corners of triangles that own
 // a feature edge follow), so every attribute the file had travels with the mask data.
 
-import type { PrimitiveDesc } from '../gltf/asset';
+import type { DeformDesc, PrimitiveDesc } from '../gltf/asset';
 import type { MaskGeometry } from './mesh-analysis';
 
 export interface MaskedArrays {
@@ -16,6 +16,8 @@ export interface MaskedArrays {
   vertexMasks: Float32Array;
   convexEdges: Float32Array;
   concaveEdges: Float32Array;
+  /** The deformation data in the same vertex order (absent: the primitive never moves). */
+  deform?: DeformDesc;
 }
 
 /** `data` (`size` floats per vertex) gathered by `source`. */
@@ -42,5 +44,25 @@ export function remapPrimitive(p: PrimitiveDesc, m: MaskGeometry): MaskedArrays 
     vertexMasks: m.vertexMasks,
     convexEdges: m.convexEdges,
     concaveEdges: m.concaveEdges,
+    ...(p.deform ? { deform: remapDeform(p.deform, s) } : {}),
+  };
+}
+
+/** A primitive's deformation data gathered by `source` like its other attributes. */
+export function remapDeform(d: DeformDesc, source: Uint32Array): DeformDesc {
+  const opt = (data: Float32Array | null, size: number): Float32Array | null => (data ? gather(data, size, source) : null);
+  let joints: Uint16Array | null = null;
+  if (d.joints) {
+    joints = new Uint16Array(source.length * 4);
+    for (let i = 0; i < source.length; i++) joints.set(d.joints.subarray(source[i] * 4, source[i] * 4 + 4), i * 4);
+  }
+  return {
+    ...d,
+    positions: gather(d.positions, 3, source),
+    normals: gather(d.normals, 3, source),
+    tangents: opt(d.tangents, 4),
+    targets: d.targets.map((t) => ({ positions: opt(t.positions, 3), normals: opt(t.normals, 3), tangents: opt(t.tangents, 3) })),
+    joints,
+    jointWeights: opt(d.jointWeights, 4),
   };
 }

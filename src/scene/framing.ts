@@ -8,7 +8,7 @@ import { DEFAULT_CAMERA, type CameraState } from './camera';
 
 /** Extent along Y of the normalised positions (0 for a sheet lying in XZ). */
 export function heightExtent(asset: Asset): number {
-  const box = positionBox(asset.primitives.map((p) => p.positions));
+  const box = positionBox([...asset.primitives, ...asset.lines].map((p) => p.positions));
   return box ? box.max[1] - box.min[1] : 0;
 }
 

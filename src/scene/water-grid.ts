@@ -37,6 +37,8 @@ export function waterGridAsset(n: number): Asset {
   return {
     name: `water grid ${n}×${n}`,
     primitives: [{ name: 'water', positions, normals, tangents: null, uv0, uv1: null, colors: null, indices, material: -1, strip: { triangles: n * n * 2 } }],
+    lines: [],
+    rig: null,
     materials: [],
     images: [],
     bounds: { center: [0, 0, 0], radius: 1 },

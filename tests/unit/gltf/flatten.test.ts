@@ -175,27 +175,38 @@ describe('primitive modes', () => {
     expect(triples(asset.primitives[0].normals)[0]).toEqual([0, 0, 1]);
   });
 
-  it('skips point and line primitives with one warning', async () => {
+  it('keeps point and line primitives beside the triangles, loops and strips as segment pairs', async () => {
     const g = new RawGltf();
     const pos = g.positions([0, 0, 0, 1, 0, 0, 0, 1, 0]);
     g.mesh([
       { attributes: { POSITION: pos } },
       { attributes: { POSITION: pos }, mode: 0 },
       { attributes: { POSITION: pos }, mode: 1 },
+      { attributes: { POSITION: pos }, mode: 2 },
       { attributes: { POSITION: pos }, mode: 3 },
     ]);
     const asset = await loadAsset([g.sceneWith({ mesh: 0 }).file()]);
     expect(asset.primitives).toHaveLength(1);
-    expect(asset.warnings).toContain('3 point/line primitives skipped (Patina draws triangles only).');
+    expect(asset.lines.map((l) => [l.topology, Array.from(l.indices)])).toEqual([
+      ['points', [0, 1, 2]],
+      ['lines', [0, 1]], // LINES: 3 indices, the odd one dropped
+      ['lines', [0, 1, 1, 2, 2, 0]], // LINE_LOOP closes
+      ['lines', [0, 1, 1, 2]], // LINE_STRIP
+    ]);
+    expect(asset.warnings.join(' ')).not.toMatch(/skipped/);
+    // Lines share the triangles' normalised space: the same vertices land at the same place.
+    expect(Array.from(asset.lines[0].positions)).toEqual(Array.from(asset.primitives[0].positions));
   });
 
-  it('refuses a points-only file with NO_TRIANGLES', async () => {
+  it('draws a points-only file and says the procedural layers need triangles', async () => {
     const g = new RawGltf();
     const pos = g.positions([0, 0, 0, 1, 0, 0, 0, 1, 0]);
     g.mesh([{ attributes: { POSITION: pos }, mode: 0 }]);
-    const err = await failure(loadAsset([g.sceneWith({ mesh: 0 }).file('points.gltf')]));
-    expect(err.code).toBe('NO_TRIANGLES');
-    expect(err.message).toBe('points.gltf: contains no triangles to draw (only points/lines)');
+    const asset = await loadAsset([g.sceneWith({ mesh: 0 }).file('points.gltf')]);
+    expect(asset.primitives).toHaveLength(0);
+    expect(asset.lines).toHaveLength(1);
+    expect(asset.vertices).toBe(3);
+    expect(asset.warnings.some((w) => /only points and lines.*procedural layers apply to triangles/.test(w))).toBe(true);
   });
 
   it('refuses a file without meshes with NO_TRIANGLES', async () => {

@@ -6,7 +6,7 @@ import { homeCamera } from '../../../src/scene/framing';
 function assetOfHeight(h: number): Asset {
   const positions = new Float32Array([-1, -h / 2, 0, 1, h / 2, 0, 0, 0, 1]);
   return {
-    name: 'a', materials: [], images: [], bounds: { center: [0, 0, 0], radius: 1 }, triangles: 1, vertices: 3, warnings: [],
+    name: 'a', lines: [], rig: null, materials: [], images: [], bounds: { center: [0, 0, 0], radius: 1 }, triangles: 1, vertices: 3, warnings: [],
     primitives: [{ name: 'p', positions, normals: new Float32Array(9), tangents: null, uv0: null, uv1: null, colors: null, indices: new Uint32Array([0, 1, 2]), material: -1 }],
   };
 }
