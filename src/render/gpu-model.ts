@@ -9,6 +9,10 @@ import { mat3 } from 'gl-matrix';
 import type { MaskGeometry } from '../masks/mesh-analysis';
 import { remapPrimitive, type MaskedArrays } from '../masks/remap';
 import { positionBox, type Box } from '../gltf/position-box';
+import type { LineSetDesc } from '../gltf/asset';
+import type { GpuDeform } from './deform/deform-data';
+import type { ModelMotion } from './deform/model-motion';
+import type { DeformKit } from './deform/deform-kit';
 
 /** Attribute locations of the placement-mask data (mesh.vert.glsl; 0–5 are the glTF attributes). */
 export const MASK_ATTRIBUTES = { vertexMasks: 6, convexEdges: 7, concaveEdges: 8 } as const;
@@ -43,6 +47,18 @@ export interface GpuPrimitive {
   centroid: [number, number, number];
   /** The CPU-side primitive (positions, normals, indices): what the vertex AO draws from. */
   source: PrimitiveDesc;
+  /** Its animation data (skin, morph targets, node): null when it never moves. */
+  deform: GpuDeform | null;
+}
+
+/** A point or line set: drawn unlit in its material's base colour (render/line-pass.ts). */
+export interface GpuLineSet {
+  geometry: Geometry;
+  material: GpuMaterial;
+  mode: number; // gl.POINTS or gl.LINES
+  hasColors: boolean;
+  hasUv0: boolean;
+  source: LineSetDesc;
 }
 
 export const DEFAULT_MATERIAL: MaterialDesc = {
@@ -95,7 +111,10 @@ export class GpuModel {
     private gl: WebGL2RenderingContext,
     readonly asset: Asset,
     images: (ImageBitmap | null)[],
+    /** The animation runtime (deform/deform-kit.ts, a lazy chunk): required when the asset has a rig. */
+    private kit: DeformKit | null = null,
   ) {
+    if (asset.rig && !kit) throw new Error('an animated model needs the deform kit (render/deform/deform-kit.ts)');
     const textureCache = new Map<string, WebGLTexture>();
     const texture = (ref: TextureRef | null, srgb: boolean): GpuTexture | null => {
       if (!ref) return null;
@@ -115,7 +134,7 @@ export class GpuModel {
 
     for (const p of asset.primitives) {
       this.primitives.push({
-        geometry: uploadArrays(gl, p, null),
+        geometry: uploadArrays(gl, p, null, p.deform && kit ? kit.deformAttributes(p.deform) : []),
         material: materials[p.material] ?? fallback,
         hasUv0: !!p.uv0,
         hasUv1: !!p.uv1,
@@ -126,14 +145,35 @@ export class GpuModel {
         triangles: p.strip ? p.strip.triangles : p.indices.length / 3,
         centroid: centroid(p),
         source: p,
+        deform: p.deform && kit ? kit.uploadDeform(gl, p.deform) : null,
       });
     }
-    const box = positionBox(asset.primitives.map((p) => p.positions));
+    for (const l of asset.lines) {
+      const attributes: AttributeData[] = [{ location: 0, size: 3, data: l.positions }];
+      if (l.uv0) attributes.push({ location: 2, size: 2, data: l.uv0 });
+      if (l.colors) attributes.push({ location: 5, size: 4, data: l.colors });
+      this.lines.push({
+        geometry: createGeometry(gl, attributes, l.indices),
+        material: materials[l.material] ?? fallback,
+        mode: l.topology === 'points' ? gl.POINTS : gl.LINES,
+        hasColors: !!l.colors,
+        hasUv0: !!l.uv0,
+        source: l,
+      });
+    }
+    this.motion = kit?.motion ?? null;
+    const box = positionBox([...asset.primitives, ...asset.lines].map((p) => p.positions));
     this.box = box;
     this.heightRange = box ? [box.min[1], box.max[1]] : [-1, 1];
   }
 
-  /** The box of every position (normalised model space); null without positions. */
+  /** Point and line sets, drawn after the triangles. */
+  readonly lines: GpuLineSet[] = [];
+
+  /** The pose of an animated or skinned model; null when nothing in it moves. */
+  readonly motion: ModelMotion | null;
+
+  /** The box of every position (normalised model space, rest pose); null without positions. */
   readonly box: Box | null;
 
   /** Lowest and highest y of the model (normalised model space): the height mask's ends. */
@@ -151,7 +191,13 @@ export class GpuModel {
       if (!m || !desc || desc.strip) return null;
       const arrays = remapPrimitive(desc, m);
       deleteGeometry(this.gl, prim.geometry);
-      prim.geometry = uploadArrays(this.gl, arrays, arrays);
+      const kit = this.kit;
+      prim.geometry = uploadArrays(this.gl, arrays, arrays, arrays.deform && kit ? kit.deformAttributes(arrays.deform) : []);
+      if (arrays.deform && kit) {
+        // The morph texture is laid out by vertex number, which the mask geometry changed.
+        kit.deleteDeform(this.gl, prim.deform);
+        prim.deform = kit.uploadDeform(this.gl, arrays.deform);
+      }
       prim.hasMeshMasks = true;
       prim.source = { ...desc, ...arrays }; // what the vertex AO reads: the vertices now on the GPU
       return arrays;
@@ -171,8 +217,14 @@ export class GpuModel {
 
   dispose(): void {
     this.scope.dispose();
-    for (const prim of this.primitives) deleteGeometry(this.gl, prim.geometry);
+    for (const prim of this.primitives) {
+      deleteGeometry(this.gl, prim.geometry);
+      this.kit?.deleteDeform(this.gl, prim.deform);
+    }
+    for (const l of this.lines) deleteGeometry(this.gl, l.geometry);
+    this.motion?.dispose();
     this.primitives.length = 0;
+    this.lines.length = 0;
   }
 }
 
@@ -181,6 +233,7 @@ function uploadArrays(
   gl: WebGL2RenderingContext,
   p: Pick<MaskedArrays, 'positions' | 'normals' | 'uv0' | 'uv1' | 'tangents' | 'colors' | 'indices'>,
   masks: Pick<MaskedArrays, 'vertexMasks' | 'convexEdges' | 'concaveEdges'> | null,
+  deformAttributes: AttributeData[],
 ): Geometry {
   const attributes: AttributeData[] = [
     { location: 0, size: 3, data: p.positions },
@@ -191,6 +244,7 @@ function uploadArrays(
   if (p.tangents) attributes.push({ location: 4, size: 4, data: p.tangents });
   if (p.colors) attributes.push({ location: 5, size: 4, data: p.colors });
   if (masks) for (const [name, location] of Object.entries(MASK_ATTRIBUTES)) attributes.push({ location, size: 3, data: masks[name as keyof typeof MASK_ATTRIBUTES] });
+  attributes.push(...deformAttributes);
   return createGeometry(gl, attributes, p.indices);
 }
 

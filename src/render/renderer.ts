@@ -9,6 +9,7 @@ import { num, str, type Params } from '../params/schema';
 import { ShaderError } from '../gl/program';
 import { ProgramCache, Program, type Defines } from './program-cache';
 import type { GpuMaterial, GpuModel, GpuPrimitive, GpuTexture } from './gpu-model';
+import type { ModelMotion } from './deform/model-motion';
 import { frameUniforms, hexToSrgb, paramDefines, uploadFrameUniforms, type FrameUniform } from './uniforms';
 import { SHADER_SOURCES } from './shader-sources';
 import { withDerivedDefines } from './procedural-defines';
@@ -20,6 +21,7 @@ import type { Floor } from './floor/floor';
 import { shadingReadsVertexAo, type ModelVertexAo, type VertexAoMap } from './masks/model-ao';
 import { bindNoiseVolumeUnit, type NoiseVolume } from './noise-volume/noise-volume';
 import { tileCellsFor } from './noise-volume/tiled-noise';
+import { drawLineSets } from './line-pass';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
@@ -94,6 +96,8 @@ interface FrameInputs {
   vertexAo: ModelVertexAo | null;
   /** The fast noise's volume when this frame reads it. */
   noiseVolume: NoiseVolume | null;
+  /** The model's pose (its moving primitives' matrices and textures), or null. */
+  motion: ModelMotion | null;
   /** Programs whose frame-wide uniforms are already set this frame. */
   uploaded: Set<Program>;
   shaderError: string | null;
@@ -128,6 +132,7 @@ export class Renderer {
     if (prim.hasTangents) d.HAS_TANGENTS = true;
     if (prim.hasColors) d.HAS_COLOR_0 = true;
     if (prim.hasMeshMasks) d.HAS_MESH_MASKS = true; // dropped again unless a mask is drawn (procedural-defines.ts)
+    if (prim.deform) Object.assign(d, prim.deform.defines);
     for (const { define: name, texture: tex } of materialTextures(m)) {
       if (!tex) continue;
       d[`HAS_${name}_MAP`] = true;
@@ -158,7 +163,7 @@ export class Renderer {
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
     const heightRange = model?.heightRange ?? [-1, 1];
     if (!shadingReadsVertexAo(params)) vertexAo = null;
-    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, noiseVolume, uploaded: new Set(), shaderError: null };
+    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, noiseVolume, motion: model?.motion ?? null, uploaded: new Set(), shaderError: null };
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
@@ -219,6 +224,12 @@ export class Renderer {
 
     gl.disable(gl.BLEND);
     for (const prim of opaque) this.draw(prim, inputs, stats);
+    if (model.lines.length) {
+      gl.disable(gl.CULL_FACE);
+      const lines = drawLineSets(gl, this.programs, model, this.viewProjection, height);
+      if (lines.error) inputs.shaderError = lines.error.message;
+      stats.drawCalls += lines.drawCalls;
+    }
     // The floor after the opaque model (depth-tested against it) and before glass, which it shows through.
     const floorDrawError = floor?.draw(params, this.viewProjection);
     if (floorDrawError) inputs.shaderError = floorDrawError.message;
@@ -246,7 +257,7 @@ export class Renderer {
   private programFor(prim: GpuPrimitive, inputs: FrameInputs): Program | null {
     // The primitive's own state is part of its variant: its AO map and its mask data arrive after the first frames.
     const ao = inputs.vertexAo?.mapFor(prim) ?? null;
-    const key = `${inputs.definesKey}${ao ? '|ao' : ''}${prim.hasMeshMasks ? '|masks' : ''}`;
+    const key = `${inputs.definesKey}${ao ? '|ao' : ''}${prim.hasMeshMasks ? '|masks' : ''}${prim.deform ? `|${prim.deform.key}` : ''}`;
     const cached = this.chosen.get(prim);
     if (cached?.definesKey === key && cached.program) return cached.program;
     const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao));
@@ -290,6 +301,7 @@ export class Renderer {
     this.uploadFrameUniforms(program, inputs);
     this.uploadMaterial(program, prim);
     this.bindVertexAo(program, inputs.vertexAo?.mapFor(prim) ?? null);
+    if (prim.deform && inputs.motion) inputs.motion.bind(program, prim.deform);
 
     if (prim.material.desc.doubleSided) gl.disable(gl.CULL_FACE);
     else {

@@ -12,7 +12,7 @@
 //                                 p -/+ dFdx(p), p -/+ dFdy(p) (four more field evaluations);
 //                                 otherwise the analytic gradient, taken through the screen
 //                                 derivatives of p for NOISE_SPACE_UV (its gradient is not in
-//                                 surface units)
+//                                 surface units) and for HAS_DEFORM (it is in the rest pose)
 //   P is the world position, p the noise-space point, fp the band-limit footprint.
 // Reference: thesis 3.2.2-3.2.3; bump/height.glsl and bump/perturb.glsl for the formulas.
 
@@ -51,7 +51,8 @@ vec3 bumpedNormal(vec3 N, vec3 P, vec3 p, vec4 height, NoiseParams np, float foo
   float hd = bumpHeightAt(p - dFdy(p), np, footprint, threshold, volume, tileOffsets);
   float hu = bumpHeightAt(p + dFdy(p), np, footprint, threshold, volume, tileOffsets);
   return bumpNormalThesis(N, P, p, hl, hr, hd, hu, strength);
-#elif NOISE_SPACE == NOISE_SPACE_UV
+#elif NOISE_SPACE == NOISE_SPACE_UV || defined(HAS_DEFORM)
+  // A deformed surface's noise gradient is in its rest pose: go through the screen derivatives.
   return bumpNormalSurfaceGradient(N, P, dot(height.yzw, dFdx(p)), dot(height.yzw, dFdy(p)), strength);
 #else
   return bumpNormalAnalytic(N, height.yzw, strength);

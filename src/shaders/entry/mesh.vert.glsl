@@ -3,6 +3,9 @@
 // layers need. Positions arrive already in the normalised model space (unit bounding sphere),
 // which is also the noise space of the procedural layers (v_modelPosition). With HAS_VERTEX_AO,
 // the vertex's ambient occlusion (masks/vertex-ao.glsl, by gl_VertexID) goes out as v_ao.
+// With HAS_DEFORM (an animated, skinned or morphing primitive, geometry/deform.glsl), a_position
+// is the rest pose and the drawn vertex is deformed; the noise reads the rest pose (it stays on
+// the surface) unless NOISE_ANCHOR is NOISE_ANCHOR_SPACE.
 
 precision highp float;
 
@@ -24,6 +27,60 @@ uniform int u_vertexAoWidth;
 uniform highp sampler2D u_waterHeightMap;
 uniform float u_gridSpacing;  // distance between neighbouring grid vertices
 uniform float u_gridHalfSize; // the grid spans [-half, half] in x and z
+#endif
+
+#ifdef HAS_DEFORM
+#include "geometry/deform.glsl"
+// The deformation's inputs (render/deform/): mesh-local attributes, the skin's joints and weights
+// and its joint texture, or the node matrix; the morph targets' texture and weights.
+layout(location = 9) in vec3 a_localPosition;
+layout(location = 10) in vec3 a_localNormal;
+#ifdef HAS_TANGENTS
+layout(location = 11) in vec4 a_localTangent;
+#endif
+#ifdef HAS_SKIN
+layout(location = 12) in vec4 a_joints;
+layout(location = 13) in vec4 a_jointWeights;
+uniform highp sampler2D u_jointMatrices;
+#else
+uniform mat4 u_deformMatrix;
+#endif
+#if defined(MORPH_TARGETS) && MORPH_TARGETS > 0
+uniform highp sampler2D u_morphTargets;
+uniform int u_morphWidth;
+uniform int u_morphVertices;
+uniform float u_morphWeights[MORPH_TARGETS];
+#endif
+
+Deformed deformVertex() {
+  vec3 p = a_localPosition;
+  vec3 n = a_localNormal;
+#ifdef HAS_TANGENTS
+  vec3 t = a_localTangent.xyz;
+#else
+  vec3 t = vec3(1.0, 0.0, 0.0);
+#endif
+#if defined(MORPH_TARGETS) && MORPH_TARGETS > 0
+  for (int k = 0; k < MORPH_TARGETS; ++k) {
+    float w = u_morphWeights[k];
+    p += w * morphDelta(u_morphTargets, u_morphWidth, u_morphVertices, k, 0, gl_VertexID);
+#if MORPH_NORMAL_SLOT >= 0
+    n += w * morphDelta(u_morphTargets, u_morphWidth, u_morphVertices, k, MORPH_NORMAL_SLOT, gl_VertexID);
+#endif
+#if MORPH_TANGENT_SLOT >= 0
+    t += w * morphDelta(u_morphTargets, u_morphWidth, u_morphVertices, k, MORPH_TANGENT_SLOT, gl_VertexID);
+#endif
+  }
+#endif
+#ifdef HAS_SKIN
+  return deformed(skinMatrix(u_jointMatrices, a_joints, a_jointWeights), p, n, t);
+#else
+  return deformed(u_deformMatrix, p, n, t);
+#endif
+}
+#endif
+#ifndef NOISE_ANCHOR
+#define NOISE_ANCHOR NOISE_ANCHOR_SURFACE
 #endif
 
 layout(location = 0) in vec3 a_position;
@@ -82,6 +139,17 @@ out float v_ao;
 void main() {
   vec3 position = a_position;
   vec3 normal = a_normal;
+#ifdef HAS_TANGENTS
+  vec3 tangent = a_tangent.xyz;
+#endif
+#ifdef HAS_DEFORM
+  Deformed deformed = deformVertex();
+  position = deformed.position;
+  normal = deformed.normal;
+#ifdef HAS_TANGENTS
+  tangent = deformed.tangent;
+#endif
+#endif
 #ifdef WATER_SURFACE
   // Water: displace the flat grid (y = 0) by the fBm height of this vertex (thesis Figure 8).
   ivec2 cell = ivec2(round((position.xz + u_gridHalfSize) / u_gridSpacing));
@@ -91,7 +159,11 @@ void main() {
 #endif
   vec4 world = u_model * vec4(position, 1.0);
   v_worldPosition = world.xyz;
+#if defined(HAS_DEFORM) && NOISE_ANCHOR != NOISE_ANCHOR_SPACE
+  v_modelPosition = a_position; // the rest pose: the noise moves with the surface
+#else
   v_modelPosition = position;
+#endif
   v_normal = normalize(u_normalMatrix * normal);
 #ifdef HAS_UV0
   v_uv0 = a_uv0;
@@ -100,7 +172,7 @@ void main() {
   v_uv1 = a_uv1;
 #endif
 #ifdef HAS_TANGENTS
-  v_tangent = vec4(normalize(mat3(u_model) * a_tangent.xyz), a_tangent.w);
+  v_tangent = vec4(normalize(mat3(u_model) * tangent), a_tangent.w);
 #endif
 #ifdef HAS_COLOR_0
   v_color = a_color;
