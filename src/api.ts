@@ -25,6 +25,8 @@ export interface PatinaApi {
   info(): AppInfo;
   /** Reads the animation clock (seconds), or sets it first; `set` also pauses (play = false). */
   time(seconds?: number): number;
+  /** Where a vertex of a triangle primitive is drawn now (canvas CSS px) and its posed and rest positions; null if there is no such vertex. */
+  locateVertex(primitive: number, vertex: number): ReturnType<App['locateVertex']>;
 }
 
 export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>): PatinaApi {
@@ -52,5 +54,6 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
       }
       return app.time;
     },
+    locateVertex: (primitive, vertex) => app.locateVertex(primitive, vertex),
   };
 }

@@ -16,13 +16,20 @@ import { homeCamera } from './scene/framing';
 import { isAnimated } from './params/animation';
 import { ParamStore } from './params/store';
 import { num, type Params } from './params/schema';
-import type { Asset } from './gltf/asset';
+import { ModelError, type Asset } from './gltf/asset';
 import { loadModel, type ModelFiles, type ModelSource } from './gltf/load';
 import { readPixelsToPng } from './render/screenshot';
+import { mat4 } from 'gl-matrix';
 import { ModelMaskData } from './render/model-mask-data';
 import type { MeshMaskStatus } from './render/mesh-masks';
 
 export type AppState = 'loading' | 'ready' | 'error';
+
+function loadDeformModule(file: string): Promise<typeof import('./render/deform/deform-kit')> {
+  return import('./render/deform/deform-kit').catch((e: unknown) => {
+    throw new ModelError(file, `could not be shown: the animation runtime failed to download (${e instanceof Error ? e.message : String(e)})`, 'FETCH');
+  });
+}
 
 /** Bundled models (models/…) are known valid; everything else gets the validator's report. */
 function isUserModel(source: ModelSource): boolean {
@@ -45,6 +52,10 @@ export interface AppInfo {
   environmentBuildMs: number | null;
   /** Milliseconds the floor's last contact-shadow bake took (null: none baked). */
   floorBakeMs: number | null;
+  /** The model's glTF animation: its clips, the one playing and where in it; null when nothing in the model moves. */
+  animation: AnimationInfo | null;
+  /** Point and line sets drawn beside the triangles. */
+  lineSets: number;
   /** The fast noise's tiled volume (cells per side, texels per side, bytes, bake ms); null until noiseQuality=fast first draws. */
   noiseVolume: NoiseVolumeInfo | null;
   /** The model's per-vertex ambient occlusion, fraction of its directions done (0 without a model). */
@@ -55,6 +66,20 @@ export interface AppInfo {
   masks: Readonly<MeshMaskStatus>;
   /** Work still under way: a frame scheduled, a model loading, the validator checking one, the mask analysis running or the AO refining. Tests wait for false. */
   pending: boolean;
+}
+
+export interface AnimationInfo {
+  clips: { name: string; duration: number }[];
+  /** Index of the clip shown, or null for the rest pose. */
+  clip: number | null;
+  /** Seconds into that clip (wrapped when it loops). */
+  clipTime: number;
+  /** Whether frames are being drawn for it now. */
+  playing: boolean;
+  /** Primitives that move (skinned, morphing or on an animated node), skins, and morph targets of the most-morphed primitive. */
+  movingPrimitives: number;
+  skins: number;
+  morphTargets: number;
 }
 
 export interface AppOptions {
@@ -111,6 +136,8 @@ export class App {
   private floor: Floor | null = null;
   /** The fast noise's volume, created when noiseQuality=fast first draws; baked again after context loss. */
   private noiseVolume: NoiseVolume | null = null;
+  /** The animation runtime's lazy chunk, once a model with a rig needed it. */
+  private deformModule: typeof import('./render/deform/deform-kit') | null = null;
   /** Seconds on the animation clock; advances only while something animates and play is on. */
   time = 0;
   framesDrawn = 0;
@@ -171,7 +198,9 @@ export class App {
         const { asset, files } = await loadModel(source, { onProgress: this.options.onProgress });
         const images = await decodeImages(asset);
         if (this.lost) throw new Error('the WebGL context is lost; the model will be shown when it is restored');
-        const next = new GpuModel(this.gl, asset, images);
+        if (asset.rig) this.deformModule ??= await loadDeformModule(asset.name);
+        if (this.lost) throw new Error('the WebGL context is lost; the model will be shown when it is restored');
+        const next = this.gpuModelFor(asset, images);
         const params = this.store.peek();
         this.renderer.warmUp(next, params, this.environmentFor(params), null, this.noiseVolumeFor(params));
         this.maskData.setModel(next, next.asset === this.gpuModel?.asset);
@@ -285,7 +314,7 @@ export class App {
     this.lastTime = time;
     const params = this.store.peek();
     const spin = num(params, 'autorotate');
-    const animated = isAnimated(params);
+    const animated = isAnimated(params) || this.clipPlays(params);
     if (spin !== 0 && dt > 0) this.camera.rotate(spin * dt, 0);
     if (animated) this.time += dt * num(params, 'timeSpeed');
     this.drawNow();
@@ -331,6 +360,90 @@ export class App {
     this.requestRender();
   }
 
+  private animationInfo(): AnimationInfo | null {
+    const model = this.gpuModel;
+    if (!model?.motion) return null;
+    const params = this.store.peek();
+    const clip = this.clipFor(params);
+    const moving = model.primitives.filter((p) => p.deform);
+    return {
+      clips: this.clips(),
+      clip: clip ? clip.index : null,
+      clipTime: clip ? this.clipTime(params, clip.duration) : 0,
+      playing: this.clipPlays(params),
+      movingPrimitives: moving.length,
+      skins: model.motion.rig.skins.length,
+      morphTargets: Math.max(0, ...moving.map((p) => p.deform!.desc.targets.length)),
+    };
+  }
+
+  /**
+   * Where vertex `vertex` of triangle primitive `primitive` is now: canvas CSS pixels, its posed
+   * position and its rest position (normalised model space, where the noise reads it). Null
+   * for a primitive or vertex that does not exist.
+   */
+  locateVertex(primitive: number, vertex: number): { x: number; y: number; position: [number, number, number]; rest: [number, number, number] } | null {
+    const prim = this.gpuModel?.primitives[primitive];
+    const src = prim?.source;
+    if (!prim || !src || !Number.isInteger(vertex) || vertex < 0 || vertex >= src.positions.length / 3) return null;
+    const rest: [number, number, number] = [src.positions[vertex * 3], src.positions[vertex * 3 + 1], src.positions[vertex * 3 + 2]];
+    let position = rest;
+    const motion = this.gpuModel!.motion;
+    const d = prim.deform?.desc;
+    if (d && motion) {
+      this.frameDescription(this.canvas.width, this.canvas.height); // poses the model at the clock's time
+      position = motion.deformedPosition(d, vertex);
+    }
+    const view = mat4.create();
+    const projection = mat4.create();
+    this.camera.view(view);
+    this.camera.projection(this.canvas.width / Math.max(1, this.canvas.height), projection);
+    const m = mat4.multiply(mat4.create(), projection, view);
+    const [px, py, pz] = position;
+    // Clip coordinates x, y, w of the point (gl-matrix's vec4 would add its whole module to first paint).
+    const clip = [m[0] * px + m[4] * py + m[8] * pz + m[12], m[1] * px + m[5] * py + m[9] * pz + m[13], 0, m[3] * px + m[7] * py + m[11] * pz + m[15]];
+    const w = this.canvas.clientWidth || this.canvas.width;
+    const h = this.canvas.clientHeight || this.canvas.height;
+    return { x: (clip[0] / clip[3] * 0.5 + 0.5) * w, y: (0.5 - (clip[1] / clip[3]) * 0.5) * h, position, rest };
+  }
+
+  /** Uploads an asset; an animated one gets the animation runtime (loaded with it, see load()). */
+  private gpuModelFor(asset: Asset, images: (ImageBitmap | null)[]): GpuModel {
+    const kit = asset.rig && this.deformModule ? this.deformModule.createDeformKit(this.gl, asset.rig) : null;
+    return new GpuModel(this.gl, asset, images, kit);
+  }
+
+  /** The model's animation clips (empty when it has none). */
+  clips(): { name: string; duration: number }[] {
+    return (this.gpuModel?.motion?.clips ?? []).map((c) => ({ name: c.name, duration: c.duration }));
+  }
+
+  /** The model's animation clip under these parameters, or null (none in the file, or −1: the rest pose). */
+  clipFor(params: Readonly<Params>): { index: number; name: string; duration: number } | null {
+    const clips = this.gpuModel?.motion?.clips ?? [];
+    const index = num(params, 'animationClip');
+    const clip = clips[index];
+    return clip ? { index, name: clip.name, duration: clip.duration } : null;
+  }
+
+  /** Seconds into the clip at the clock's time: wrapped into (0, duration] when it loops, held at its end when not. */
+  clipTime(params: Readonly<Params>, duration: number): number {
+    if (duration <= 0) return 0;
+    if (params.animationLoop) {
+      const t = ((this.time % duration) + duration) % duration;
+      // A whole number of loops shows the last frame, not the first: t = duration is the clip's end.
+      return t === 0 && this.time > 0 ? duration : t;
+    }
+    return Math.min(Math.max(this.time, 0), duration);
+  }
+
+  /** Whether the model's animation needs frames: playing, and looping or not yet at its end. */
+  private clipPlays(params: Readonly<Params>): boolean {
+    if (!params.play || num(params, 'timeSpeed') === 0 || params.study === 'water') return false;
+    const clip = this.clipFor(params);
+    return !!clip && clip.duration > 0 && (params.animationLoop || this.time < clip.duration);
+  }
+
   /** The frame to draw now: the renderer keeps no scene state of its own. */
   private frameDescription(width: number, height: number): Frame {
     const params = this.store.peek();
@@ -345,6 +458,11 @@ export class App {
     const floor = params.floor ? (this.floor ??= new Floor(this.gl, this.renderer.programs)) : null;
     this.maskData.need(params);
     const noiseVolume = this.noiseVolumeFor(params);
+    const motion = this.gpuModel?.motion;
+    if (motion) {
+      const clip = this.clipFor(params);
+      motion.setTime(clip ? clip.index : -1, clip ? this.clipTime(params, clip.duration) : 0);
+    }
     return { model: this.gpuModel, vertexAo: this.maskData.vertexAo, noiseVolume, camera: this.camera, params, time: this.time, scene, environment, floor, transparent: this.options.alpha ?? false, width, height };
   }
 
@@ -396,6 +514,8 @@ export class App {
       environmentBuildMs: this.environment?.buildMs ?? null,
       floorBakeMs: this.floor?.bakeMs ?? null,
       noiseVolume: this.noiseVolume?.info ?? null,
+      animation: this.animationInfo(),
+      lineSets: this.gpuModel?.lines.length ?? 0,
       ...this.maskData.info(),
       pending: this.scheduled !== 0 || this.busy > 0 || this.maskData.busy,
     };
@@ -460,7 +580,7 @@ export class App {
       // Every GL object died with the context; the next frame's description rebuilds the rest.
       this.renderer = new Renderer(this.gl, { extraDefines: this.options.extraDefines });
       if (this.asset) {
-        this.gpuModel = new GpuModel(this.gl, this.asset, this.images);
+        this.gpuModel = this.gpuModelFor(this.asset, this.images);
         this.maskData.setModel(this.gpuModel, true); // the analysis is cached; the AO is recomputed
       }
       this.requestRender();

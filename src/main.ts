@@ -15,6 +15,7 @@ import { installDropZone } from './ui/drop-zone';
 import { Panel } from './ui/panel';
 import { Toolbar } from './ui/toolbar';
 import { LightingIndicator } from './ui/lighting';
+import { Timeline } from './ui/timeline';
 import { ViewLegend } from './ui/view-legend';
 import { PARAMS } from './params/schema';
 import { createActions } from './ui/actions';
@@ -117,6 +118,7 @@ async function boot(): Promise<void> {
     showFatal(stage, text);
     toolbarEl.remove();
     panelRoot.remove();
+    document.getElementById('timeline')?.remove();
     // An embedding page learns of it too (there is no API to answer requests without a view).
     const parentOrigin = window.parent !== window ? discoverParentOrigin() : null;
     if (parentOrigin && new OriginPolicy(parentOrigin, page.allowOrigins).accepts(parentOrigin)) {
@@ -156,6 +158,13 @@ async function boot(): Promise<void> {
       PARAMS,
     );
     new ViewLegend(store, document.getElementById('view-legend')!, PARAMS);
+    new Timeline(app, store, s, {
+      root: document.getElementById('timeline')!,
+      play: document.getElementById('timeline-play') as HTMLButtonElement,
+      clip: document.getElementById('timeline-clip') as HTMLSelectElement,
+      scrub: document.getElementById('timeline-scrub') as HTMLInputElement,
+      time: document.getElementById('timeline-time') as HTMLOutputElement,
+    });
     const actions = createActions(s, messages, document.getElementById('settings-input') as HTMLInputElement);
     let panelInsets: { update(): void } | null = null;
     const panel = new Panel(store, actions, {
@@ -167,11 +176,12 @@ async function boot(): Promise<void> {
     monitor = panel.monitor;
     // Frame the model in the part of the canvas the panel leaves free (embeds and controls=0 keep the whole canvas).
     panelInsets = watchPanelInsets({ panel: panelRoot, canvas, toolbar: toolbarEl, isOpen: () => panel.open, onChange: (insets) => app.setViewInsets(insets) });
-    installHideKey([toolbarEl, panelRoot], canvas);
+    installHideKey([toolbarEl, panelRoot, document.getElementById('timeline')!], canvas);
     installDropZone(document.body, document.getElementById('drop-hint')!, (files) => void s.load(files).catch(() => {}));
   } else {
     toolbarEl.remove();
     panelRoot.remove();
+    document.getElementById('timeline')?.remove();
     if (page.embed && page.controls) installEmbedOverlay(s, stage);
   }
 

@@ -183,6 +183,22 @@ const TIME = [
     id: 'timeSpeed', group: 'Time', label: 'Speed', type: 'number', default: 1, min: 0, max: 5, step: 0.05,
     doc: 'How fast the clock runs: 1 is real time.',
   },
+  {
+    id: 'animationClip', group: 'Time', label: 'Animation', type: 'number', integer: true, default: 0, min: -1, max: 63, step: 1,
+    doc: "Which of the model's glTF animations plays, 0 being the first (the picker on the timeline names them); −1 shows the rest pose. Models without animations ignore it.",
+  },
+  {
+    id: 'animationLoop', group: 'Time', label: 'Loop animation', type: 'boolean', default: true,
+    doc: 'Starts the animation again at its end. Off, it stops on its last frame and nothing more is drawn.',
+  },
+  {
+    id: 'noiseAnchor', group: 'Time', label: 'Noise on moving surfaces', type: 'enum', default: 'surface', define: 'NOISE_ANCHOR', proceduralOnly: true,
+    options: [
+      { value: 'surface', label: 'Follows the surface' },
+      { value: 'space', label: 'Fixed in space' },
+    ],
+    doc: 'Where the noise of a moving, skinned or morphing mesh is evaluated. Following the surface, it reads the rest pose, so dirt and rust stay on the skin; fixed in space, the surface moves through a still noise field and the wear swims over it.',
+  },
 ] as const satisfies readonly ParamDef[];
 
 const TABLE = [
