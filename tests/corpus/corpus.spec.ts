@@ -11,7 +11,8 @@
 //   wrong            anything else: pageerror or console error, timeout, blank picture, silent
 //                    success of an invalid file, a generic message, a replaced picture, …
 //
-// Rules per kind: valid → rendered (or nothing-to-draw when the file has no triangles at all);
+// Rules per kind: valid → rendered (or nothing-to-draw when the file has no meshes at all: points
+// and lines are drawn);
 // edge → rendered or refused; invalid → refused or rendered with a warning. Results go to
 // a temporary folder (setup.ts); summary.ts (global teardown) prints the table and writes
 // test-results/corpus-summary.json.
@@ -47,7 +48,10 @@ const MIN_COVERAGE = 0.001;
 const BASE_MODEL = 'robot';
 const BASE_NAME = 'robot.glb';
 
-const NOTHING_TO_DRAW = /has no meshes|contains no triangles to draw/;
+const NOTHING_TO_DRAW = /has no meshes|contains nothing to draw|contains no triangles to draw/;
+/** The one reason a valid file may give for drawing nothing: it has no meshes at all (points and lines are drawn). */
+const NO_MESHES = /has no meshes/;
+const ZERO_AREA = /every triangle has zero area/;
 /** Messages that are a leaked exception rather than an explanation. */
 const GENERIC = [
   /\b(TypeError|ReferenceError|RangeError|SyntaxError|InternalError)\b/,
@@ -171,6 +175,7 @@ interface LoadOutcome {
   warningsShown: string[];
   model: string | null;
   triangles: number;
+  lineSets: number;
 }
 
 async function classify(page: Page, asset: CorpusAsset, baseline: PNG): Promise<FileResult> {
@@ -205,6 +210,7 @@ async function classify(page: Page, asset: CorpusAsset, baseline: PNG): Promise<
         warningsShown: texts('.message.warning .message-text'),
         model: info.model,
         triangles: info.triangles,
+        lineSets: info.lineSets,
       };
     },
     { url: `corpus/${asset.path}`, timeoutMs: LOAD_TIMEOUT_MS },
@@ -219,7 +225,7 @@ async function classify(page: Page, asset: CorpusAsset, baseline: PNG): Promise<
   if (r.ok) {
     if (r.state !== 'ready') return wrong(`load resolved but the page state is "${r.state}"`);
     if (r.model !== name) return wrong(`load resolved but the model on screen is "${r.model}"`);
-    if (!(r.triangles > 0)) return wrong(`load resolved with ${r.triangles} triangles`);
+    if (!(r.triangles > 0) && !(r.lineSets > 0)) return wrong(`load resolved with ${r.triangles} triangles and no points or lines`);
     const png = await screenshotPng(page);
     const covered = coverage(png);
     if (covered < MIN_COVERAGE) return wrong(`blank picture (${(covered * 100).toFixed(3)} % non-background pixels)`);
@@ -281,6 +287,10 @@ async function classify(page: Page, asset: CorpusAsset, baseline: PNG): Promise<
 
   if (NOTHING_TO_DRAW.test(message)) {
     if (asset.kind === 'valid' && asset.hasTriangles) return wrong(`valid file with triangles refused: "${message}"`);
+    // The one other reason: meshes whose POSITION accessors hold no data (all zeros, legal glTF),
+    // so every triangle collapses to a point; the page says so and keeps the model it showed.
+    const noGeometry = !asset.hasTriangles && ZERO_AREA.test(message);
+    if (asset.kind === 'valid' && !NO_MESHES.test(message) && !noGeometry) return wrong(`valid file refused although it has meshes: "${message}"`);
     return { ...result, outcome: 'nothing-to-draw' };
   }
   if (asset.kind === 'valid') return wrong(`valid file refused: "${message}"`);

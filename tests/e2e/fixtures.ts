@@ -95,9 +95,9 @@ export async function badFiles(): Promise<{ label: string; files: FixtureFile[];
       message: /ext\.gltf.*EXT_made_up_thing/,
     },
     {
-      label: 'no triangles',
-      files: [{ name: 'points.gltf', bytes: await patchedGltf((j) => (j.meshes[0].primitives[0].mode = 0)) }],
-      message: /points\.gltf.*triangle/i,
+      label: 'nothing to draw',
+      files: [{ name: 'empty.gltf', bytes: Buffer.from('{"asset":{"version":"2.0"},"scenes":[{"nodes":[]}]}') }],
+      message: /empty\.gltf.*has no meshes/i,
     },
     { label: 'over the size limit', files: [{ name: 'huge.glb', bytes: huge }], message: /huge\.glb.*(limit|large|MiB|MB)/i },
   ];

@@ -1,0 +1,298 @@
+import { test, expect, type Page } from '@playwright/test';
+import type { Document, Node } from '@gltf-transform/core';
+import type { PNG } from 'pngjs';
+import { boot, coverage, diffFraction, objectDiff, screenshotPng, waitIdle } from './util';
+import { cubeDocument, glb } from './fixtures';
+import {
+  animatedBoxDocument,
+  manyJointsDocument,
+  manyTargetsDocument,
+  pointsLinesDocument,
+  skinnedTubeDocument,
+} from './anim-fixtures';
+
+// Points and lines, glTF animation (node TRS, morph weights), skins and morph targets, and the
+// noise that stays on a moving surface. The GPU's deformation is checked against the CPU's
+// bake of the same pose (a file whose animation holds the rest pose normalises exactly like the
+// same file without it), and the vertex stage against the CPU mirror (patina.locateVertex).
+
+async function loadDocument(page: Page, doc: Document, name: string): Promise<void> {
+  const b64 = (await glb(doc)).toString('base64');
+  await page.evaluate(
+    async ([n, data]) => {
+      const bin = atob(data);
+      const bytes = new Uint8Array(bin.length);
+      for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+      await window.patina.load([{ name: n, bytes }]);
+    },
+    [name, b64] as const,
+  );
+}
+
+/** Freezes the clock at t (pauses) and returns the picture drawn then. */
+async function shotAt(page: Page, t: number): Promise<PNG> {
+  await page.evaluate((s) => window.patina.time(s), t);
+  await waitIdle(page);
+  return screenshotPng(page);
+}
+
+/** Adds an animation whose two keys hold `values` on `path` of `node`: the model's rest pose, played on the GPU. */
+function holdAnimation(doc: Document, node: Node, path: 'weights' | 'rotation', values: number[]): void {
+  const buffer = doc.getRoot().listBuffers()[0];
+  const input = doc.createAccessor().setType('SCALAR').setBuffer(buffer).setArray(new Float32Array([0, 1]));
+  const output = doc.createAccessor().setType(path === 'rotation' ? 'VEC4' : 'SCALAR').setBuffer(buffer).setArray(new Float32Array([...values, ...values]));
+  const sampler = doc.createAnimationSampler().setInput(input).setOutput(output).setInterpolation('LINEAR');
+  const channel = doc.createAnimationChannel().setTargetNode(node).setTargetPath(path).setSampler(sampler);
+  doc.createAnimation('hold').addSampler(sampler).addChannel(channel);
+}
+
+function dropAnimations(doc: Document): Document {
+  for (const a of doc.getRoot().listAnimations()) a.dispose();
+  return doc;
+}
+
+/** The unit cube with one morph target that raises its upper half by 1 (a box twice as tall at weight 1). */
+function stretchedCubeDocument(): Document {
+  const doc = cubeDocument(1);
+  const prim = doc.getRoot().listMeshes()[0].listPrimitives()[0];
+  const p = prim.getAttribute('POSITION')!.getArray()!;
+  const delta = Float32Array.from({ length: p.length }, (_, i) => (i % 3 === 1 && p[i] > 0 ? 1 : 0));
+  const buffer = doc.getRoot().listBuffers()[0];
+  prim.addTarget(doc.createPrimitiveTarget('stretch').setAttribute('POSITION', doc.createAccessor().setType('VEC3').setBuffer(buffer).setArray(delta)));
+  doc.getRoot().listMeshes()[0].setWeights([0]);
+  return doc;
+}
+
+/** The mean grey of the 3 × 3 pixels around (x, y). */
+function greyAt(png: PNG, x: number, y: number): number {
+  let sum = 0;
+  for (let dy = -1; dy <= 1; dy++)
+    for (let dx = -1; dx <= 1; dx++) sum += png.data[((Math.round(y) + dy) * png.width + Math.round(x) + dx) * 4];
+  return sum / 9;
+}
+
+test.describe('points and lines', () => {
+  test('are drawn beside the triangles, in their materials and vertex colours', async ({ page }) => {
+    await boot(page);
+    await loadDocument(page, pointsLinesDocument({ withTriangles: true }), 'mixed.glb');
+    const info = await page.evaluate(() => window.patina.info());
+    expect(info.lineSets).toBe(4);
+    expect(info.triangles).toBe(2);
+    const withLines = await screenshotPng(page);
+    // The same file with its points and lines made fully transparent (same extent, same framing).
+    const doc = pointsLinesDocument({ withTriangles: true });
+    for (const p of doc.getRoot().listMeshes()[0].listPrimitives()) {
+      if (p.getMode() !== 4) p.setMaterial(doc.createMaterial('hidden').setAlphaMode('BLEND').setBaseColorFactor([1, 1, 1, 0]));
+    }
+    await loadDocument(page, doc, 'hidden-lines.glb');
+    const hidden = await screenshotPng(page);
+    // The lines and points add pixels of their own colours (over the quad and beside it).
+    expect(diffFraction(withLines, hidden) * withLines.width * withLines.height).toBeGreaterThan(150);
+    expect(coverage(withLines)).toBeGreaterThan(coverage(hidden));
+  });
+
+  test('a file of points and lines only is shown, and the page says the layers need triangles', async ({ page }) => {
+    await boot(page, 'dirtOn=1');
+    await loadDocument(page, pointsLinesDocument(), 'lines.glb');
+    await expect(page.locator('body')).toHaveAttribute('data-state', 'ready');
+    await expect(page.locator('.message.warning .message-text').filter({ hasText: 'only points and lines' })).toBeVisible();
+    const png = await screenshotPng(page);
+    expect(coverage(png)).toBeGreaterThan(0.002);
+    // The points carry vertex colours: some object pixel is far from grey.
+    let coloured = 0;
+    for (let i = 0; i < png.data.length; i += 4) {
+      const [r, g, b] = [png.data[i], png.data[i + 1], png.data[i + 2]];
+      if (Math.max(r, g, b) - Math.min(r, g, b) > 60) coloured++;
+    }
+    expect(coloured).toBeGreaterThan(0);
+  });
+});
+
+test.describe('animation', () => {
+  test('two times give two pictures, the same time twice the same picture; STEP holds its key', async ({ page }) => {
+    await boot(page);
+    await loadDocument(page, animatedBoxDocument('LINEAR'), 'box.glb');
+    const info = await page.evaluate(() => window.patina.info().animation);
+    expect(info?.clips.map((c) => c.name)).toEqual(['spin-and-slide', 'bounce']);
+    expect(info?.clips[0].duration).toBe(2);
+    const a = await shotAt(page, 0.5);
+    const b = await shotAt(page, 1.5);
+    expect(diffFraction(a, b)).toBeGreaterThan(0.01);
+    const again = await shotAt(page, 0.5);
+    expect(diffFraction(a, again, 0)).toBe(0);
+
+    // STEP: the key at t = 0 holds until t = 1 (a quarter turn, which leaves the uniform cube's
+    // picture alike, so its corner is followed instead).
+    await loadDocument(page, animatedBoxDocument('STEP'), 'step.glb');
+    const corner = async (t: number) => {
+      await page.evaluate((s) => window.patina.time(s), t);
+      return page.evaluate(() => window.patina.locateVertex(0, 0)!.position);
+    };
+    const [k0, held, k1] = [await corner(0.2), await corner(0.9), await corner(1.1)];
+    expect(held).toEqual(k0);
+    expect(Math.hypot(k1[0] - k0[0], k1[2] - k0[2])).toBeGreaterThan(0.2);
+    await page.evaluate(() => window.patina.set({ animationClip: 1 })); // bounce, LINEAR
+    expect(diffFraction(await shotAt(page, 0.1), await shotAt(page, 0.5))).toBeGreaterThan(0.01);
+
+    await page.evaluate(() => window.patina.set({ animationClip: 0 }));
+    await loadDocument(page, animatedBoxDocument('CUBICSPLINE'), 'cubic.glb');
+    expect(diffFraction(await shotAt(page, 0.5), await shotAt(page, 1.5))).toBeGreaterThan(0.01);
+  });
+
+  test('the timeline picks a clip, scrubs, and plays only while there is something to play', async ({ page }) => {
+    await boot(page);
+    await loadDocument(page, animatedBoxDocument('LINEAR'), 'box.glb');
+    const timeline = page.locator('#timeline');
+    await expect(timeline).toBeVisible();
+    await expect(page.locator('#timeline-clip option')).toHaveText(['spin-and-slide (2.00 s)', 'bounce (1.00 s)', 'Rest pose']);
+    await page.locator('#timeline-clip').selectOption({ label: 'bounce (1.00 s)' });
+    expect(await page.evaluate(() => window.patina.get().animationClip)).toBe(1);
+    // Scrubbing pauses and moves the clock.
+    await page.evaluate(() => window.patina.set({ play: true }));
+    const scrub = page.locator('#timeline-scrub');
+    await scrub.focus();
+    await page.keyboard.press('End');
+    expect(await page.evaluate(() => window.patina.get().play)).toBe(false);
+    expect(await page.evaluate(() => window.patina.info().animation?.clipTime)).toBeCloseTo(1, 5);
+    await expect(page.locator('#timeline-time')).toHaveText('1.00 / 1.00 s');
+    // Playing a clip that does not loop: frames until its end, then nothing more is drawn.
+    await page.evaluate(() => {
+      window.patina.time(0);
+      window.patina.set({ animationClip: 0, animationLoop: false, timeSpeed: 5, play: true });
+    });
+    await waitIdle(page);
+    const info = await page.evaluate(() => window.patina.info());
+    expect(info.animation?.playing).toBe(false);
+    expect(info.animation?.clipTime).toBe(2);
+    const frames = info.framesDrawn;
+    await page.waitForTimeout(300);
+    expect(await page.evaluate(() => window.patina.info().framesDrawn)).toBe(frames);
+    // A model without animations hides the timeline.
+    await loadDocument(page, dropAnimations(animatedBoxDocument()), 'still.glb');
+    await expect(timeline).toBeHidden();
+    expect(await page.evaluate(() => window.patina.info().animation)).toBeNull();
+  });
+
+  test('the animated extent is framed: the sliding box stays in view at both ends', async ({ page }) => {
+    await boot(page);
+    await loadDocument(page, animatedBoxDocument('LINEAR'), 'box.glb');
+    for (const t of [0, 2]) {
+      const png = await shotAt(page, t);
+      // No object pixel on the picture's border.
+      let border = 0;
+      for (let x = 0; x < png.width; x++) for (const y of [0, png.height - 1]) if (png.data[(y * png.width + x) * 4] !== 13) border++;
+      for (let y = 0; y < png.height; y++) for (const x of [0, png.width - 1]) if (png.data[(y * png.width + x) * 4] !== 13) border++;
+      expect(border).toBe(0);
+    }
+  });
+});
+
+test.describe('morph targets and skins on the GPU', () => {
+  test('a morph at weight 0 and 1 matches the base and the target shape', async ({ page }) => {
+    await boot(page, 'cam=30,25,3.2,0,0,0');
+    for (const w of [0, 1]) {
+      // The GPU path: an animation holding the weight w.
+      const moving = stretchedCubeDocument();
+      holdAnimation(moving, moving.getRoot().listNodes()[0], 'weights', [w]);
+      await loadDocument(page, moving, `morph-${w}.glb`);
+      expect(await page.evaluate(() => window.patina.info().animation?.movingPrimitives)).toBe(1);
+      const gpu = await shotAt(page, 0.5);
+      // The shape itself: the target added w times on the CPU, no targets left.
+      const still = stretchedCubeDocument();
+      const prim = still.getRoot().listMeshes()[0].listPrimitives()[0];
+      const position = prim.getAttribute('POSITION')!;
+      const delta = prim.listTargets()[0].getAttribute('POSITION')!.getArray()!;
+      position.setArray(Float32Array.from(position.getArray()! as Float32Array, (v: number, i: number) => v + w * delta[i]));
+      for (const t of prim.listTargets()) prim.removeTarget(t);
+      still.getRoot().listMeshes()[0].setWeights([]);
+      await loadDocument(page, still, `shape-${w}.glb`);
+      const cpu = await screenshotPng(page);
+      const d = objectDiff(gpu, cpu);
+      expect(d.objectPixels).toBeGreaterThan(2000);
+      expect(d.fraction).toBeLessThan(0.005);
+    }
+  });
+
+  test('12 morph targets (a texture) and an 80-joint skin (a joint texture) draw their rest pose as the CPU bakes it', async ({ page }) => {
+    await boot(page, 'cam=20,20,3.2,0,0,0');
+    const cases: { name: string; make: () => Document; hold: (doc: Document) => void }[] = [
+      { name: 'targets', make: manyTargetsDocument, hold: (doc) => holdAnimation(doc, doc.getRoot().listNodes()[0], 'weights', new Array(12).fill(0.5)) },
+      {
+        name: 'joints',
+        make: () => dropAnimations(manyJointsDocument()),
+        hold: (doc) => {
+          const joint = doc.getRoot().listNodes()[2];
+          holdAnimation(doc, joint, 'rotation', [...joint.getRotation()]);
+        },
+      },
+    ];
+    for (const c of cases) {
+      await loadDocument(page, c.make(), `${c.name}-cpu.glb`);
+      const cpu = await screenshotPng(page);
+      const doc = c.make();
+      c.hold(doc);
+      await loadDocument(page, doc, `${c.name}-gpu.glb`);
+      const info = await page.evaluate(() => window.patina.info().animation);
+      expect(info?.movingPrimitives).toBe(1);
+      if (c.name === 'targets') expect(info?.morphTargets).toBe(12);
+      else expect(info?.skins).toBe(1);
+      const gpu = await shotAt(page, 0.5);
+      const d = objectDiff(gpu, cpu);
+      expect(d.objectPixels).toBeGreaterThan(1000);
+      expect(d.fraction).toBeLessThan(0.005);
+    }
+    // And the 80-joint tube does bend when its own animation plays.
+    await loadDocument(page, manyJointsDocument(), 'joints80.glb');
+    expect(diffFraction(await shotAt(page, 0), await shotAt(page, 2))).toBeGreaterThan(0.01);
+  });
+
+  test('the vertex stage puts a skinned vertex where the CPU mirror does', async ({ page }) => {
+    await boot(page, 'cam=0,0,3.4,0,0,0');
+    await loadDocument(page, skinnedTubeDocument(), 'tube.glb');
+    const png = await shotAt(page, 1.8);
+    // The tube's top ring (ring 16 of 25 vertices each), where the bend moves it furthest.
+    const top = await page.evaluate(() => Array.from({ length: 25 }, (_, s) => window.patina.locateVertex(0, 16 * 25 + s)!));
+    const rest = top.map((v) => v.rest);
+    expect(Math.hypot(top[0].position[0] - rest[0][0], top[0].position[1] - rest[0][1])).toBeGreaterThan(0.3);
+    // Every projected top vertex lies on the object (within a pixel), and the rest pose's would not.
+    const onObject = (x: number, y: number) => {
+      for (let dy = -1; dy <= 1; dy++)
+        for (let dx = -1; dx <= 1; dx++) if (png.data[((Math.round(y) + dy) * png.width + Math.round(x) + dx) * 4] > 13) return true;
+      return false;
+    };
+    expect(top.every((v) => onObject(v.x, v.y))).toBe(true);
+    const restOnScreen = await page.evaluate(async () => {
+      window.patina.set({ animationClip: -1 });
+      return window.patina.locateVertex(0, 16 * 25)!;
+    });
+    expect(onObject(restOnScreen.x, restOnScreen.y)).toBe(false);
+  });
+});
+
+test('the noise stays on a skinned surface (rest pose) unless it is fixed in space', async ({ page }) => {
+  await boot(page, 'debugView=fbm&octaves=3&frequency=5&bandLimit=0&cam=0,0,3.4,0,0,0');
+  await loadDocument(page, skinnedTubeDocument(), 'tube.glb');
+  // Front-facing vertices of the upper rings (largest rest z), which the bend moves the most.
+  const vertices: number[] = [];
+  for (const ring of [10, 12, 14]) for (const s of [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24]) vertices.push(ring * 25 + s);
+  const front = await page.evaluate((vs) => vs.filter((v) => window.patina.locateVertex(0, v)!.rest[2] > 0.15), vertices);
+  expect(front.length).toBeGreaterThan(6);
+
+  const sample = async (t: number) => {
+    const png = await shotAt(page, t);
+    const at = await page.evaluate((vs) => vs.map((v) => window.patina.locateVertex(0, v)!), front);
+    return at.map((v) => greyAt(png, v.x, v.y));
+  };
+  const diffs = async () => {
+    const a = await sample(0);
+    const b = await sample(1.8);
+    return a.map((v, i) => Math.abs(v - b[i]));
+  };
+  const surface = await diffs();
+  await page.evaluate(() => window.patina.set({ noiseAnchor: 'space' }));
+  const space = await diffs();
+  const mean = (xs: number[]) => xs.reduce((s, x) => s + x, 0) / xs.length;
+  // On the surface the grey under a vertex is the same in both poses; fixed in space it is not.
+  expect(mean(surface)).toBeLessThan(4);
+  expect(mean(space)).toBeGreaterThan(Math.max(10, 4 * mean(surface)));
+});
