@@ -210,6 +210,9 @@ export class App {
         this.images = images;
         this.lastError = null;
         this.camera.setHome(this.cameraHome());
+        // A clip index from the last model that this one does not have: play this one's first.
+        const clips = next.motion?.clips.length ?? 0;
+        if (clips && num(params, 'animationClip') >= clips) this.store.set({ animationClip: 0 });
         await this.nextFrame();
         this.options.onWarnings?.(asset.warnings);
         this.options.onState?.('ready');

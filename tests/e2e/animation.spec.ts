@@ -1,7 +1,7 @@
 import { test, expect, type Page } from '@playwright/test';
 import type { Document, Node } from '@gltf-transform/core';
 import type { PNG } from 'pngjs';
-import { boot, coverage, diffFraction, objectDiff, screenshotPng, waitIdle } from './util';
+import { boot, coverage, diffFraction, loseAndRestoreContext, objectDiff, screenshotPng, waitIdle } from './util';
 import { cubeDocument, glb } from './fixtures';
 import {
   animatedBoxDocument,
@@ -120,6 +120,9 @@ test.describe('animation', () => {
     expect(diffFraction(a, b)).toBeGreaterThan(0.01);
     const again = await shotAt(page, 0.5);
     expect(diffFraction(a, again, 0)).toBe(0);
+    // A lost and restored context poses the rebuilt model the same way.
+    await loseAndRestoreContext(page);
+    expect(diffFraction(a, await shotAt(page, 0.5), 0)).toBe(0);
 
     // STEP: the key at t = 0 holds until t = 1 (a quarter turn, which leaves the uniform cube's
     // picture alike, so its corner is followed instead).
@@ -167,6 +170,10 @@ test.describe('animation', () => {
     const frames = info.framesDrawn;
     await page.waitForTimeout(300);
     expect(await page.evaluate(() => window.patina.info().framesDrawn)).toBe(frames);
+    // Another animated model without that clip plays its own first one.
+    await page.evaluate(() => window.patina.set({ animationClip: 1 }));
+    await loadDocument(page, skinnedTubeDocument(), 'tube.glb');
+    expect(await page.evaluate(() => window.patina.get().animationClip)).toBe(0);
     // A model without animations hides the timeline.
     await loadDocument(page, dropAnimations(animatedBoxDocument()), 'still.glb');
     await expect(timeline).toBeHidden();
