@@ -170,6 +170,8 @@ export class App {
       store.subscribe((changed) => {
         // The water study is a flat sheet: frame it from above; leaving it restores the model's framing.
         if (changed.has('study')) this.camera.setHome(this.cameraHome());
+        // Play on a clip that does not loop and has finished starts it again from its beginning.
+        if (changed.has('play') && store.peek().play) this.restartFinishedClip(store.peek());
         this.requestRender();
       }),
     );
@@ -394,7 +396,7 @@ export class App {
     const motion = this.gpuModel!.motion;
     const d = prim.deform?.desc;
     if (d && motion) {
-      this.frameDescription(this.canvas.width, this.canvas.height); // poses the model at the clock's time
+      this.poseModel(this.store.peek());
       position = motion.deformedPosition(d, vertex);
     }
     const view = mat4.create();
@@ -408,6 +410,14 @@ export class App {
     const w = this.canvas.clientWidth || this.canvas.width;
     const h = this.canvas.clientHeight || this.canvas.height;
     return { x: (clip[0] / clip[3] * 0.5 + 0.5) * w, y: (0.5 - (clip[1] / clip[3]) * 0.5) * h, position, rest };
+  }
+
+  /** Poses an animated model at the clock's time (its clip, wrapped or held at the end). */
+  private poseModel(params: Readonly<Params>): void {
+    const motion = this.gpuModel?.motion;
+    if (!motion) return;
+    const clip = this.clipFor(params);
+    motion.setTime(clip ? clip.index : -1, clip ? this.clipTime(params, clip.duration) : 0);
   }
 
   /** Uploads an asset; an animated one gets the animation runtime (loaded with it, see load()). */
@@ -440,8 +450,14 @@ export class App {
     return Math.min(Math.max(this.time, 0), duration);
   }
 
+  /** A clip that does not loop and has played to its end goes back to its start (Play again). */
+  restartFinishedClip(params: Readonly<Params>): void {
+    const clip = params.animationLoop ? null : this.clipFor(params);
+    if (clip && this.time >= clip.duration) this.setTime(0);
+  }
+
   /** Whether the model's animation needs frames: playing, and looping or not yet at its end. */
-  private clipPlays(params: Readonly<Params>): boolean {
+  clipPlays(params: Readonly<Params>): boolean {
     if (!params.play || num(params, 'timeSpeed') === 0 || params.study === 'water') return false;
     const clip = this.clipFor(params);
     return !!clip && clip.duration > 0 && (params.animationLoop || this.time < clip.duration);
@@ -461,11 +477,7 @@ export class App {
     const floor = params.floor ? (this.floor ??= new Floor(this.gl, this.renderer.programs)) : null;
     this.maskData.need(params);
     const noiseVolume = this.noiseVolumeFor(params);
-    const motion = this.gpuModel?.motion;
-    if (motion) {
-      const clip = this.clipFor(params);
-      motion.setTime(clip ? clip.index : -1, clip ? this.clipTime(params, clip.duration) : 0);
-    }
+    this.poseModel(params);
     return { model: this.gpuModel, vertexAo: this.maskData.vertexAo, noiseVolume, camera: this.camera, params, time: this.time, scene, environment, floor, transparent: this.options.alpha ?? false, width, height };
   }
 

@@ -78,10 +78,11 @@ export function deformVertices(
       const x = normalM[0] * nx + normalM[3] * ny + normalM[6] * nz;
       const y = normalM[1] * nx + normalM[4] * ny + normalM[7] * nz;
       const z = normalM[2] * nx + normalM[5] * ny + normalM[8] * nz;
-      const len = Math.hypot(x, y, z) || 1;
-      out.normals[o * 3] = x / len;
-      out.normals[o * 3 + 1] = y / len;
-      out.normals[o * 3 + 2] = z / len;
+      const len = Math.hypot(x, y, z);
+      // Flattened onto the normal's own line (a singular matrix): keep it, as the shader does.
+      out.normals[o * 3] = len > 0 ? x / len : nx;
+      out.normals[o * 3 + 1] = len > 0 ? y / len : ny;
+      out.normals[o * 3 + 2] = len > 0 ? z / len : nz;
     }
     if (out.tangents && d.tangents) {
       const x = m[0] * tx + m[4] * ty + m[8] * tz;

@@ -33,9 +33,13 @@ export class Pose {
     this.evaluate(null, 0);
   }
 
-  /** Poses the graph at t seconds of the clip (null: every node at its default transform). */
+  /** Poses the graph at t seconds of the clip (null: the rest pose, RigDesc.rest). */
   evaluate(clip: AnimationClip | null, t: number): void {
-    const { nodes } = this.rig;
+    const { nodes, rest } = this.rig;
+    if (!clip && rest) {
+      clip = this.rig.clips[rest.clip] ?? null;
+      t = rest.time;
+    }
     for (let i = 0; i < nodes.length; i++) {
       const nd = nodes[i];
       this.trs.set(nd.translation, i * 10);

@@ -147,6 +147,12 @@ export interface RigDesc {
   clips: AnimationClip[];
   /** normalised = (world − center) · scale (gltf/normalise.ts). */
   normalisation: { center: Vec3; scale: number };
+  /**
+   * The rest pose, where the noise is evaluated: the default node transforms (null), or, when
+   * they collapse a moving mesh (a scale of 0 an animation grows from), the first key time of
+   * clip 0 at which none does.
+   */
+  rest: { clip: number; time: number } | null;
 }
 
 /** A point or line primitive: drawn in its material's base colour, never with procedural layers. */
@@ -209,4 +215,6 @@ export const LIMITS = {
   maxFileBytes: 512 * 1024 * 1024,
   maxTriangles: 10_000_000,
   maxVertices: 10_000_000,
+  /** Morph targets per primitive the vertex stage reads (u_morphWeights is a uniform array; WebGL2 guarantees 256 vertex uniform vectors). */
+  maxMorphTargets: 128,
 } as const;

@@ -210,7 +210,11 @@ function decode(doc: Document, file: string, mesh: Mesh, prim: Primitive, warnin
   // Colours outside 0..1 are invalid glTF; clamping keeps the shader's maths sane.
   if (colors) colors = colors.map((c) => (c < 0 ? 0 : c > 1 ? 1 : Number.isFinite(c) ? c : 1));
 
-  const targets = prim.listTargets().map((t) => {
+  const allTargets = prim.listTargets();
+  if (allTargets.length > LIMITS.maxMorphTargets) {
+    warnings.push(`${label} has ${allTargets.length} morph targets; Patina uses the first ${LIMITS.maxMorphTargets}.`);
+  }
+  const targets = allTargets.slice(0, LIMITS.maxMorphTargets).map((t) => {
     const p = t.getAttribute('POSITION');
     const n = t.getAttribute('NORMAL');
     const tg = t.getAttribute('TANGENT');
@@ -501,8 +505,15 @@ export function flatten(
     warnings.push(`${noPosition} primitive${noPosition === 1 ? '' : 's'} without a POSITION attribute skipped.`);
   }
 
-  // The default pose: skinned meshes are baked with it, and it is the rest pose of the noise.
+  // The rest pose (the default one, unless it collapses a moving mesh): every mesh is baked in it,
+  // skinned ones too, and it is where the noise lies.
   const pose = rig ? new Pose(rig.rig) : null;
+  if (pose && rig!.rig.rest) {
+    for (const p of placements) {
+      const i = p.node ? rig!.index.get(p.node) : undefined;
+      if (i !== undefined) p.world = Float64Array.from(pose.world(i));
+    }
+  }
   const restJoints = new Map<number, Float32Array>();
   let instancedMoving = 0;
   const cache = new Map<Primitive, Decoded | null>();

@@ -8,6 +8,7 @@ import type { AnimationClip, RigDesc, RigNode, SkinDesc } from './asset';
 import type { ChannelData, ChannelPath, Interpolation } from '../anim/sampler';
 import { clipDuration } from '../anim/sampler';
 import { toFloat32 } from './geometry';
+import { Pose } from '../anim/pose';
 
 export interface RigInput {
   rig: RigDesc;
@@ -102,7 +103,33 @@ export function readRig(doc: Document, warnings: string[]): RigInput | null {
       }
     }
   });
-  return { rig: { nodes: rigNodes, skins, clips, normalisation: { center: [0, 0, 0], scale: 1 } }, index, movingNodes, morphNodes };
+  const rig: RigDesc = { nodes: rigNodes, skins, clips, normalisation: { center: [0, 0, 0], scale: 1 }, rest: null };
+  const meshNodes = nodes.flatMap((n, i) => (n.getMesh() && movingNodes.has(i) ? [i] : []));
+  rig.rest = restPose(rig, meshNodes);
+  if (rig.rest) warnings.push(`The default pose collapses an animated mesh; its rest pose (where the noise lies) is ${clips[0].name} at ${rig.rest.time} s.`);
+  return { rig, index, movingNodes, morphNodes };
+}
+
+/** Whether a world matrix flattens space (a scale of 0 on some axis), relative to its own size. */
+function singular(m: Float64Array): boolean {
+  const c = [0, 4, 8].map((k) => Math.hypot(m[k], m[k + 1], m[k + 2]));
+  const det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) + m[8] * (m[1] * m[6] - m[2] * m[5]);
+  const size = c[0] * c[1] * c[2];
+  return size === 0 || Math.abs(det) < 1e-9 * size || Math.min(...c) < 1e-9 * Math.max(...c);
+}
+
+/** Null when no moving mesh is collapsed at the default pose; else the first key time of clip 0 where none is. */
+function restPose(rig: RigDesc, meshNodes: number[]): RigDesc['rest'] {
+  if (!meshNodes.length || !rig.clips.length) return null;
+  const pose = new Pose(rig);
+  const collapsed = () => meshNodes.some((n) => singular(pose.world(n)));
+  if (!collapsed()) return null;
+  const times = [...new Set(rig.clips[0].channels.flatMap((c) => Array.from(c.input)))].sort((a, b) => a - b);
+  for (const time of times) {
+    pose.evaluate(rig.clips[0], time);
+    if (!collapsed()) return { clip: 0, time };
+  }
+  return null;
 }
 
 function increasing(times: Float32Array): boolean {

@@ -184,7 +184,7 @@ const TIME = [
     doc: 'How fast the clock runs: 1 is real time.',
   },
   {
-    id: 'animationClip', group: 'Time', label: 'Animation', type: 'number', integer: true, default: 0, min: -1, max: 63, step: 1,
+    id: 'animationClip', group: 'Time', label: 'Animation', type: 'number', integer: true, default: 0, min: -1, max: 1023, step: 1,
     doc: "Which of the model's glTF animations plays, 0 being the first (the picker on the timeline names them); −1 shows the rest pose. Models without animations ignore it.",
   },
   {

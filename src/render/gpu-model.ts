@@ -162,6 +162,7 @@ export class GpuModel {
       });
     }
     this.motion = kit?.motion ?? null;
+    for (const p of this.primitives) if (p.deform?.warning && !asset.warnings.includes(p.deform.warning)) asset.warnings.push(p.deform.warning);
     const box = positionBox([...asset.primitives, ...asset.lines].map((p) => p.positions));
     this.box = box;
     this.heightRange = box ? [box.min[1], box.max[1]] : [-1, 1];

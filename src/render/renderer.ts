@@ -224,26 +224,33 @@ export class Renderer {
 
     gl.disable(gl.BLEND);
     for (const prim of opaque) this.draw(prim, inputs, stats);
-    if (model.lines.length) {
-      gl.disable(gl.CULL_FACE);
-      const lines = drawLineSets(gl, this.programs, model, this.viewProjection, height);
-      if (lines.error) inputs.shaderError = lines.error.message;
-      stats.drawCalls += lines.drawCalls;
-    }
+    gl.frontFace(gl.CCW); // a mirrored draw may have turned it
+    this.drawLines(model, inputs, stats, height, false);
     // The floor after the opaque model (depth-tested against it) and before glass, which it shows through.
     const floorDrawError = floor?.draw(params, this.viewProjection);
     if (floorDrawError) inputs.shaderError = floorDrawError.message;
-    if (blended.length) {
+    if (blended.length || model.lines.some((l) => l.material.desc.alphaMode === 'BLEND')) {
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA); // the shader writes premultiplied colour
       gl.depthMask(false);
       for (const { prim } of blended) this.draw(prim, inputs, stats);
+      gl.frontFace(gl.CCW);
+      this.drawLines(model, inputs, stats, height, true);
       gl.depthMask(true);
       gl.disable(gl.BLEND);
     }
     gl.bindVertexArray(null);
     stats.shaderError = inputs.shaderError;
     return stats;
+  }
+
+  /** The model's point and line sets: the blended ones or the others (render/line-pass.ts). */
+  private drawLines(model: GpuModel, inputs: FrameInputs, stats: FrameStats, height: number, blended: boolean): void {
+    if (!model.lines.length) return;
+    this.gl.disable(this.gl.CULL_FACE);
+    const lines = drawLineSets(this.gl, this.programs, model, this.viewProjection, height, blended);
+    if (lines.error) inputs.shaderError = lines.error.message;
+    stats.drawCalls += lines.drawCalls;
   }
 
   /** The noise volume this frame reads (baked for the model first): null unless noiseQuality is fast and it baked. */
@@ -301,7 +308,9 @@ export class Renderer {
     this.uploadFrameUniforms(program, inputs);
     this.uploadMaterial(program, prim);
     this.bindVertexAo(program, inputs.vertexAo?.mapFor(prim) ?? null);
-    if (prim.deform && inputs.motion) inputs.motion.bind(program, prim.deform);
+    // A node animated into a mirror image turns its triangles' winding around on screen.
+    const mirrored = prim.deform && inputs.motion ? inputs.motion.bind(program, prim.deform) : false;
+    gl.frontFace(mirrored ? gl.CW : gl.CCW);
 
     if (prim.material.desc.doubleSided) gl.disable(gl.CULL_FACE);
     else {

@@ -27,10 +27,21 @@ export class Timeline {
     session: Session,
     private els: TimelineElements,
   ) {
-    els.play.addEventListener('click', () => this.store.set({ play: !this.store.peek().play }));
+    els.play.addEventListener('click', () => {
+      const params = this.store.peek();
+      if (this.app.clipPlays(params)) {
+        this.store.set({ play: false });
+        return;
+      }
+      // Not playing, or played to its end: play (from the start if it has finished).
+      this.app.restartFinishedClip(params);
+      this.store.set({ play: true });
+      this.refresh();
+    });
     els.clip.addEventListener('change', () => {
-      this.store.set({ animationClip: Number(els.clip.value) });
       this.app.setTime(0);
+      this.store.set({ animationClip: Number(els.clip.value) });
+      this.showTime();
     });
     els.scrub.addEventListener('input', () => {
       // Scrubbing pauses: the picture shows the moment under the thumb. (Read the thumb first:
@@ -38,6 +49,7 @@ export class Timeline {
       const t = Number(els.scrub.value);
       this.app.setTime(t);
       this.store.set({ play: false });
+      this.showTime(); // already paused: no change event would refresh the label
     });
     session.on((e) => {
       if (e.type === 'model' || e.type === 'params') this.refresh();
@@ -60,20 +72,21 @@ export class Timeline {
     const current = this.app.clipFor(params);
     clip.value = current ? String(current.index) : REST;
     clip.hidden = clips.length < 2;
-    play.textContent = params.play ? 'Pause' : 'Play';
-    play.setAttribute('aria-pressed', String(params.play));
+    const playing = this.app.clipPlays(params);
+    play.textContent = playing ? 'Pause' : 'Play';
+    play.setAttribute('aria-pressed', String(playing));
     scrub.disabled = !current;
     scrub.max = String(current?.duration ?? 0);
     this.showTime();
-    if (params.play && current && !this.raf) this.follow();
+    if (this.app.clipPlays(params) && !this.raf) this.follow();
   }
 
   private follow(): void {
     this.raf = requestAnimationFrame(() => {
       this.raf = 0;
       this.showTime();
-      const params = this.store.peek();
-      if (params.play && !this.els.root.hidden) this.follow();
+      // Only while frames are drawn for the clip: paused, finished or on the rest pose, nothing.
+      if (this.app.clipPlays(this.store.peek()) && !this.els.root.hidden) this.follow();
     });
   }
 

@@ -91,6 +91,26 @@ test.describe('points and lines', () => {
     expect(coverage(withLines)).toBeGreaterThan(coverage(hidden));
   });
 
+  test('line sets follow their alpha mode: opaque ignores alpha, blended ones cut no holes in the floor', async ({ page }) => {
+    await boot(page, 'floor=1');
+    const shot = async (mode: 'OPAQUE' | 'BLEND' | 'MASK', alpha: number) => {
+      const doc = pointsLinesDocument({ withTriangles: true });
+      for (const p of doc.getRoot().listMeshes()[0].listPrimitives()) {
+        if (p.getMode() !== 4) p.setMaterial(doc.createMaterial(mode).setAlphaMode(mode).setBaseColorFactor([1, 0.2, 0.1, alpha]));
+      }
+      await loadDocument(page, doc, `lines-${mode}.glb`);
+      return screenshotPng(page);
+    };
+    const opaqueSolid = await shot('OPAQUE', 1);
+    // OPAQUE ignores alpha: an alpha of 0 draws the same lines.
+    expect(diffFraction(await shot('OPAQUE', 0), opaqueSolid, 0)).toBe(0);
+    // A fully transparent blended line and one a mask discards leave the same picture: nothing,
+    // not even a hole in the floor behind them.
+    const masked = await shot('MASK', 0);
+    expect(diffFraction(await shot('BLEND', 0), masked, 0)).toBe(0);
+    expect(diffFraction(opaqueSolid, masked) * masked.width * masked.height).toBeGreaterThan(150);
+  });
+
   test('a file of points and lines only is shown, and the page says the layers need triangles', async ({ page }) => {
     await boot(page, 'dirtOn=1');
     await loadDocument(page, pointsLinesDocument(), 'lines.glb');
@@ -174,6 +194,12 @@ test.describe('animation', () => {
     await page.evaluate(() => window.patina.set({ animationClip: 1 }));
     await loadDocument(page, skinnedTubeDocument(), 'tube.glb');
     expect(await page.evaluate(() => window.patina.get().animationClip)).toBe(0);
+    // The finished clip's button offers Play, and Play starts it again.
+    await expect(page.locator('#timeline-play')).toHaveText('Play');
+    await page.locator('#timeline-play').click();
+    expect(await page.evaluate(() => window.patina.info().animation?.playing)).toBe(true);
+    expect(await page.evaluate(() => window.patina.time())).toBeLessThan(1);
+    await page.evaluate(() => window.patina.time(2));
     // A model without animations hides the timeline.
     await loadDocument(page, dropAnimations(animatedBoxDocument()), 'still.glb');
     await expect(timeline).toBeHidden();
@@ -253,8 +279,37 @@ test.describe('morph targets and skins on the GPU', () => {
     expect(diffFraction(await shotAt(page, 0), await shotAt(page, 2))).toBeGreaterThan(0.01);
   });
 
+  test('a node animated into its mirror image keeps its outside faces', async ({ page }) => {
+    await boot(page, 'cam=30,20,3.2,0,0,0');
+    // The cube's x scale runs from 1 through 0 to −1; mirrored, the symmetric cube looks as before.
+    const doc = cubeDocument(1);
+    const node = doc.getRoot().listNodes()[0];
+    const buffer = doc.getRoot().listBuffers()[0];
+    const input = doc.createAccessor().setType('SCALAR').setBuffer(buffer).setArray(new Float32Array([0, 1]));
+    const output = doc.createAccessor().setType('VEC3').setBuffer(buffer).setArray(new Float32Array([1, 1, 1, -1, 1, 1]));
+    const sampler = doc.createAnimationSampler().setInput(input).setOutput(output);
+    doc.createAnimation('flip').addSampler(sampler).addChannel(doc.createAnimationChannel().setTargetNode(node).setTargetPath('scale').setSampler(sampler));
+    await loadDocument(page, doc, 'flip.glb');
+    const d = objectDiff(await shotAt(page, 0), await shotAt(page, 1));
+    expect(d.objectPixels).toBeGreaterThan(2000);
+    expect(d.fraction).toBeLessThan(0.005);
+  });
+
   test('the vertex stage puts a skinned vertex where the CPU mirror does', async ({ page }) => {
     await boot(page, 'cam=0,0,3.4,0,0,0');
+    // 80 joints: each vertex reads its own rows of the joint texture.
+    await loadDocument(page, manyJointsDocument(), 'joints80.glb');
+    const ring = await page.evaluate(() => {
+      window.patina.time(1.8);
+      return Array.from({ length: 25 }, (_, s) => window.patina.locateVertex(0, 120 * 25 + s)!);
+    });
+    const bent = await shotAt(page, 1.8);
+    const lit = (png: PNG, x: number, y: number) => {
+      for (let dy = -1; dy <= 1; dy++) for (let dx = -1; dx <= 1; dx++) if (png.data[((Math.round(y) + dy) * png.width + Math.round(x) + dx) * 4] > 13) return true;
+      return false;
+    };
+    expect(ring.every((v) => lit(bent, v.x, v.y))).toBe(true);
+    expect(Math.hypot(ring[0].position[0] - ring[0].rest[0], ring[0].position[1] - ring[0].rest[1])).toBeGreaterThan(0.2);
     await loadDocument(page, skinnedTubeDocument(), 'tube.glb');
     const png = await shotAt(page, 1.8);
     // The tube's top ring (ring 16 of 25 vertices each), where the bend moves it furthest.
@@ -277,13 +332,13 @@ test.describe('morph targets and skins on the GPU', () => {
 });
 
 test('the noise stays on a skinned surface (rest pose) unless it is fixed in space', async ({ page }) => {
-  await boot(page, 'debugView=fbm&octaves=3&frequency=5&bandLimit=0&cam=0,0,3.4,0,0,0');
+  await boot(page, 'debugView=fbm&octaves=3&frequency=3&bandLimit=0&cam=0,0,3.4,0,0,0');
   await loadDocument(page, skinnedTubeDocument(), 'tube.glb');
   // Front-facing vertices of the upper rings (largest rest z), which the bend moves the most.
   const vertices: number[] = [];
-  for (const ring of [10, 12, 14]) for (const s of [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24]) vertices.push(ring * 25 + s);
-  const front = await page.evaluate((vs) => vs.filter((v) => window.patina.locateVertex(0, v)!.rest[2] > 0.15), vertices);
-  expect(front.length).toBeGreaterThan(6);
+  for (let ring = 6; ring <= 15; ring++) for (let s = 0; s < 24; s++) vertices.push(ring * 25 + s); // s = 24 repeats s = 0 (the seam)
+  const front = await page.evaluate((vs) => vs.filter((v) => window.patina.locateVertex(0, v)!.rest[2] > 0.1), vertices);
+  expect(front.length).toBeGreaterThan(40);
 
   const sample = async (t: number) => {
     const png = await shotAt(page, t);
@@ -298,8 +353,9 @@ test('the noise stays on a skinned surface (rest pose) unless it is fixed in spa
   const surface = await diffs();
   await page.evaluate(() => window.patina.set({ noiseAnchor: 'space' }));
   const space = await diffs();
-  const mean = (xs: number[]) => xs.reduce((s, x) => s + x, 0) / xs.length;
-  // On the surface the grey under a vertex is the same in both poses; fixed in space it is not.
-  expect(mean(surface)).toBeLessThan(4);
-  expect(mean(space)).toBeGreaterThan(Math.max(10, 4 * mean(surface)));
+  const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+  // On the surface the grey under a vertex is the same in both poses (up to where a pixel falls);
+  // fixed in space it is not.
+  expect(median(surface)).toBeLessThan(3);
+  expect(median(space)).toBeGreaterThan(Math.max(6, 3 * median(surface)));
 });

@@ -2,16 +2,14 @@
 // (locations 9–13), its morph targets as one float texture read by gl_VertexID, and the defines
 // that pick the deform variant. Rebuilt with the mask geometry, whose vertex order differs.
 
-import type { DeformDesc } from '../../gltf/asset';
+import { LIMITS, type DeformDesc } from '../../gltf/asset';
 import type { AttributeData } from '../../gl/geometry';
 import type { Defines } from '../program-cache';
 
 /** Attribute locations of the deformation data (mesh.vert.glsl; 0–8 are the glTF and mask attributes). */
 export const DEFORM_ATTRIBUTES = { localPosition: 9, localNormal: 10, localTangent: 11, joints: 12, jointWeights: 13 } as const;
 
-/** Morph targets one draw reads (u_morphWeights is a uniform array; WebGL2 guarantees 256 vertex uniform vectors). */
-export const MAX_MORPH_TARGETS = 128;
-/** Row width of the morph texture (WebGL2 guarantees 2048 texels per side). */
+/** Row width of the morph texture: WebGL2 guarantees 2048 texels per side; wider where the GPU allows (fewer rows). */
 const MORPH_WIDTH = 2048;
 
 export interface MorphLayout {
@@ -31,6 +29,8 @@ export interface GpuDeform {
   defines: Defines;
   /** Part of the primitive's variant key. */
   key: string;
+  /** Why its morph targets are not drawn (too many texels for this GPU), or null. */
+  warning: string | null;
 }
 
 export function deformAttributes(d: DeformDesc): AttributeData[] {
@@ -46,9 +46,9 @@ export function deformAttributes(d: DeformDesc): AttributeData[] {
   return out;
 }
 
-/** The morph texture's layout and texels (RGBA32F, xyz = delta): null without targets. */
-export function morphTexels(d: DeformDesc): { layout: MorphLayout; data: Float32Array } | null {
-  const targets = Math.min(d.targets.length, MAX_MORPH_TARGETS);
+/** The morph texture's layout and texels (RGBA32F, xyz = delta, rows of `rowWidth`): null without targets. */
+export function morphTexels(d: DeformDesc, rowWidth = MORPH_WIDTH): { layout: MorphLayout; data: Float32Array } | null {
+  const targets = Math.min(d.targets.length, LIMITS.maxMorphTargets);
   if (targets === 0) return null;
   const used = d.targets.slice(0, targets);
   const normals = used.some((t) => t.normals);
@@ -56,7 +56,7 @@ export function morphTexels(d: DeformDesc): { layout: MorphLayout; data: Float32
   const slots = 1 + (normals ? 1 : 0) + (tangents ? 1 : 0);
   const vertices = d.positions.length / 3;
   const texels = targets * slots * vertices;
-  const width = Math.min(MORPH_WIDTH, Math.max(1, texels));
+  const width = Math.min(rowWidth, Math.max(1, texels));
   const height = Math.ceil(texels / width);
   const data = new Float32Array(width * height * 4);
   const put = (target: number, slot: number, src: Float32Array | null) => {
@@ -85,14 +85,18 @@ export function deformDefines(d: DeformDesc, morph: MorphLayout | null): Defines
 }
 
 export function uploadDeform(gl: WebGL2RenderingContext, d: DeformDesc): GpuDeform {
-  const texels = morphTexels(d);
+  const maxSize = gl.getParameter(gl.MAX_TEXTURE_SIZE) as number;
+  const texels = morphTexels(d, Math.max(MORPH_WIDTH, Math.min(maxSize, 8192)));
   let morph: GpuDeform['morph'] = null;
-  if (texels) {
+  let warning: string | null = null;
+  if (texels && texels.layout.height > maxSize) {
+    warning = `${d.targets.length} morph targets × ${texels.layout.vertices.toLocaleString('en-US')} vertices do not fit in a ${maxSize}-texel texture on this GPU; that mesh is drawn without them.`;
+  } else if (texels) {
     const texture = createDataTexture(gl, texels.layout.width, texels.layout.height, texels.data);
     morph = { ...texels.layout, texture };
   }
   const defines = deformDefines(d, morph);
-  return { desc: d, morph, defines, key: Object.entries(defines).map(([k, v]) => `${k}=${v}`).join(',') };
+  return { desc: d, morph, defines, key: Object.entries(defines).map(([k, v]) => `${k}=${v}`).join(','), warning };
 }
 
 export function deleteDeform(gl: WebGL2RenderingContext, g: GpuDeform | null): void {

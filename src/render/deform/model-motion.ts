@@ -81,16 +81,28 @@ export class ModelMotion {
     return [out[0], out[1], out[2]];
   }
 
-  /** Sets one moving draw's uniforms and binds its textures. */
-  bind(program: Program, deform: GpuDeform): void {
+  /** Sign of each moving node's determinant at rest, where the indices' winding was fixed. */
+  private restSign = new Map<number, number>();
+
+  /**
+   * Sets one moving draw's uniforms and binds its textures. Returns whether the node's matrix now
+   * mirrors relative to the rest pose (a scale animated through 0): its triangles then wind the
+   * other way on screen. Skins are not checked.
+   */
+  bind(program: Program, deform: GpuDeform): boolean {
     const gl = this.gl;
     const d = deform.desc;
+    let mirrored = false;
     if (d.skin !== null && d.joints) {
       gl.activeTexture(gl.TEXTURE0 + JOINT_UNIT);
       gl.bindTexture(gl.TEXTURE_2D, this.jointTextures[d.skin]);
       gl.uniform1i(program.location('u_jointMatrices'), JOINT_UNIT);
     } else {
-      gl.uniformMatrix4fv(program.location('u_deformMatrix'), false, this.pose.nodeMatrix(d.node, this.matrix));
+      const m = this.pose.nodeMatrix(d.node, this.matrix);
+      gl.uniformMatrix4fv(program.location('u_deformMatrix'), false, m);
+      let rest = this.restSign.get(d.node);
+      if (rest === undefined) this.restSign.set(d.node, (rest = Math.sign(mat4.determinant(new Pose(this.rig).nodeMatrix(d.node))) || 1));
+      mirrored = Math.sign(mat4.determinant(m)) === -rest;
     }
     const m = deform.morph;
     if (m) {
@@ -103,6 +115,7 @@ export class ModelMotion {
       gl.uniform1i(program.location('u_morphWidth'), m.width);
       gl.uniform1i(program.location('u_morphVertices'), m.vertices);
     }
+    return mirrored;
   }
 
   dispose(): void {

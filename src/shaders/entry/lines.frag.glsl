@@ -1,7 +1,9 @@
 #version 300 es
 // Point and line primitives: unlit, the material's base colour (factor × texture × COLOR_0),
-// as the glTF Sample Viewer shows lines without normals. Points are drawn round. No procedural
-// layers: they need a surface (the page says so for files of points and lines only).
+// as the glTF Sample Viewer shows lines without normals. Points are drawn round. The alpha mode
+// as for triangles (glTF 2.0 §3.9.4): OPAQUE ignores alpha, MASK cuts at u_alphaCutoff, BLEND
+// blends. No procedural layers: they need a surface (the page says so for files of points and
+// lines only).
 
 precision highp float;
 
@@ -19,6 +21,7 @@ uniform vec4 u_baseColorFactor;
 uniform sampler2D u_baseColorMap;
 #endif
 uniform bool u_roundPoints;
+uniform float u_alphaCutoff;
 
 out vec4 fragColor;
 
@@ -30,6 +33,12 @@ void main() {
 #endif
 #if defined(HAS_BASECOLOR_MAP) && defined(HAS_UV0)
   c *= texture(u_baseColorMap, v_uv0); // an sRGB texture: decoded to linear by the sampler
+#endif
+#if ALPHA_MODE == ALPHA_MODE_MASK
+  if (c.a < u_alphaCutoff) discard;
+#endif
+#if ALPHA_MODE != ALPHA_MODE_BLEND
+  c.a = 1.0;
 #endif
   fragColor = vec4(linearToSrgb(c.rgb) * c.a, c.a); // premultiplied, as the mesh pass
 }

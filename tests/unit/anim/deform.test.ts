@@ -53,6 +53,16 @@ describe('deformVertices (the CPU mirror of geometry/deform.glsl)', () => {
     expect(run(vertex(), [], mirror).n).toEqual([-1, 0, 0]);
   });
 
+  it('a matrix that flattens space keeps the normal that survives, and the one it flattens', () => {
+    const flat = mat4.fromScaling(mat4.create(), [1, 0, 1]);
+    // A normal along y survives (the cofactor of a y-flattening maps everything onto ±y)…
+    const up = run(vertex({ normals: new Float32Array([0, 1, 0]) }), [], flat);
+    expect(up.n).toEqual([0, 1, 0]);
+    // …and one the cofactor sends to zero is kept as it was, never NaN (as the shader does).
+    const side = run(vertex(), [], flat);
+    expect(side.n).toEqual([1, 0, 0]);
+  });
+
   it('blends joint matrices by weight and ignores the node matrix for a skinned vertex', () => {
     const up = mat4.fromTranslation(mat4.create(), [0, 2, 0]);
     const turn = mat4.fromZRotation(mat4.create(), Math.PI / 2); // (1,0,0) → (0,1,0)

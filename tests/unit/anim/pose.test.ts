@@ -26,6 +26,7 @@ function rig(): RigDesc {
       },
     ],
     normalisation: { center: [0, 1, 0], scale: 0.5 },
+    rest: null,
   };
 }
 

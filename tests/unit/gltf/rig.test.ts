@@ -60,31 +60,75 @@ describe('what moves: the rig and the deformation data', () => {
     const asset = await load(doc);
     expect(asset.primitives[0].deform).toBeUndefined(); // nothing animates: baked once
     const top = worldPositions(asset, asset.primitives[0]).slice(16 * 25);
-    // The top ring's centre swings from (0, 2) towards −x, below y = 2.
+    // The top ring (2/3 above the top joint at y = 4/3) swings about that joint to (−2/3, 4/3):
+    // world · inverseBind. The other order, inverseBind · world, would put it at (−2, 0).
     const cx = top.reduce((s, p) => s + p[0], 0) / top.length;
     const cy = top.reduce((s, p) => s + p[1], 0) / top.length;
-    expect(cx).toBeLessThan(-0.5);
-    expect(cy).toBeLessThan(1.8);
+    expect(cx).toBeCloseTo(-2 / 3, 4);
+    expect(cy).toBeCloseTo(4 / 3, 4);
+  });
+
+  it("a skinned mesh ignores its own node's transform (glTF 2.0 §3.7.3)", async () => {
+    const plain = await load(skinnedTubeDocument());
+    const doc = skinnedTubeDocument();
+    doc.getRoot().listNodes()[0].setTranslation([5, 0, 0]).setScale([3, 3, 3]);
+    const moved = await load(doc);
+    expect(worldPositions(moved, moved.primitives[0])[100]).toEqual(worldPositions(plain, plain.primitives[0])[100].map((v) => expect.closeTo(v, 5)));
   });
 
   it('uses the four largest of every JOINTS_n/WEIGHTS_n set', async () => {
-    const doc = skinnedTubeDocument({ joints: 3 });
+    const doc = skinnedTubeDocument({ joints: 5 });
     const prim = doc.getRoot().listMeshes()[0].listPrimitives()[0];
     const n = prim.getAttribute('POSITION')!.getCount();
     const buffer = doc.getRoot().listBuffers()[0];
-    // Set 0: joints 0..3 with weights .4 .1 .1 .1; set 1: joint 2 with .3 (the rest zero).
+    // Set 0: joints 0..3 with weights .4 .1 .1 .05; set 1: joint 4 with .3 (the rest zero): the
+    // 0.05 of joint 3 is the one dropped, and the four left are renormalised.
     const j0 = new Uint8Array(n * 4).map((_, i) => i % 4);
-    const w0 = new Float32Array(n * 4).map((_, i) => [0.4, 0.1, 0.1, 0.1][i % 4]);
-    const j1 = new Uint8Array(n * 4).map((_, i) => (i % 4 === 0 ? 2 : 0));
+    const w0 = new Float32Array(n * 4).map((_, i) => [0.4, 0.1, 0.1, 0.05][i % 4]);
+    const j1 = new Uint8Array(n * 4).map((_, i) => (i % 4 === 0 ? 4 : 0));
     const w1 = new Float32Array(n * 4).map((_, i) => (i % 4 === 0 ? 0.3 : 0));
     prim.setAttribute('JOINTS_0', doc.createAccessor().setType('VEC4').setBuffer(buffer).setArray(j0));
     prim.setAttribute('WEIGHTS_0', doc.createAccessor().setType('VEC4').setBuffer(buffer).setArray(w0));
     prim.setAttribute('JOINTS_1', doc.createAccessor().setType('VEC4').setBuffer(buffer).setArray(j1));
     prim.setAttribute('WEIGHTS_1', doc.createAccessor().setType('VEC4').setBuffer(buffer).setArray(w1));
     const d = (await load(doc)).primitives[0].deform!;
-    expect(Array.from(d.joints!.subarray(0, 4))).toEqual([0, 2, 1, 2]);
+    expect(Array.from(d.joints!.subarray(0, 4))).toEqual([0, 4, 1, 2]);
     const w = Array.from(d.jointWeights!.subarray(0, 4));
     [0.4, 0.3, 0.1, 0.1].forEach((x, i) => expect(w[i]).toBeCloseTo(x / 0.9, 6));
+  });
+
+  it('a mesh an animation grows from scale 0 rests at the first key where it has a size', async () => {
+    for (const rest of [[0, 0, 0], [1, 0, 1]]) {
+      const doc = dropAnimations(cubeDocument(1));
+      const node = doc.getRoot().listNodes()[0].setScale(rest as [number, number, number]);
+      const buffer = doc.getRoot().listBuffers()[0];
+      const input = doc.createAccessor().setType('SCALAR').setBuffer(buffer).setArray(new Float32Array([0, 0.5, 1]));
+      const output = doc.createAccessor().setType('VEC3').setBuffer(buffer).setArray(new Float32Array([...rest, 1, 1, 1, 2, 2, 2]));
+      const sampler = doc.createAnimationSampler().setInput(input).setOutput(output);
+      doc.createAnimation('grow').addSampler(sampler).addChannel(doc.createAnimationChannel().setTargetNode(node).setTargetPath('scale').setSampler(sampler));
+      const asset = await load(doc);
+      expect(asset.rig!.rest).toEqual({ clip: 0, time: 0.5 });
+      expect(asset.warnings.some((w) => w.includes('rest pose'))).toBe(true);
+      // The rest pose is the unit cube (scale 1 at t = 0.5): its height spans 1 model unit.
+      const ys = worldPositions(asset, asset.primitives[0]).map((p) => p[1]);
+      expect(Math.max(...ys) - Math.min(...ys)).toBeCloseTo(1, 5);
+      // And the bounds hold scale 2 at t = 1.
+      expect(asset.bounds.radius).toBeCloseTo(Math.sqrt(3), 3);
+    }
+  });
+
+  it('the bounds catch a short jump in a long clip (every key time is sampled)', async () => {
+    const doc = dropAnimations(cubeDocument(1));
+    const node = doc.getRoot().listNodes()[0];
+    const buffer = doc.getRoot().listBuffers()[0];
+    const input = doc.createAccessor().setType('SCALAR').setBuffer(buffer).setArray(new Float32Array([0, 3, 3.1, 10]));
+    // Up by 3 from t = 3 to 3.1 only: 17 evenly spaced samples (every 0.625 s) would miss it.
+    const output = doc.createAccessor().setType('VEC3').setBuffer(buffer).setArray(new Float32Array([0, 0, 0, 0, 3, 0, 0, 0, 0, 0, 0, 0]));
+    const sampler = doc.createAnimationSampler().setInput(input).setOutput(output).setInterpolation('STEP');
+    doc.createAnimation('jump').addSampler(sampler).addChannel(doc.createAnimationChannel().setTargetNode(node).setTargetPath('translation').setSampler(sampler));
+    const asset = await load(doc);
+    // From y = −0.5 (rest) to 3.5 (the jump): the box's centre is at 1.5.
+    expect(asset.bounds.center[1]).toBeCloseTo(1.5, 3);
   });
 
   it('a morph-animated mesh keeps its targets and default weights', async () => {
