@@ -49,7 +49,7 @@ export class Pose {
     this.weights.clear();
     if (clip) {
       for (const c of clip.channels) {
-        if (c.node < 0 || c.node >= nodes.length || nodes[c.node].matrix) continue; // a matrix node cannot be animated
+        if (c.node < 0 || c.node >= nodes.length) continue;
         const out = c.stride <= this.value.length ? this.value : new Float32Array(c.stride);
         sampleChannel(c, t, out);
         if (c.path === 'weights') this.weights.set(c.node, out.slice(0, c.stride));
@@ -60,15 +60,12 @@ export class Pose {
     for (const i of this.order) {
       const nd = nodes[i];
       const o = i * 10;
-      if (nd.matrix) local.set(nd.matrix);
-      else {
-        mat4.fromRotationTranslationScale(
-          local,
-          [this.trs[o + 3], this.trs[o + 4], this.trs[o + 5], this.trs[o + 6]],
-          [this.trs[o], this.trs[o + 1], this.trs[o + 2]],
-          [this.trs[o + 7], this.trs[o + 8], this.trs[o + 9]],
-        );
-      }
+      mat4.fromRotationTranslationScale(
+        local,
+        [this.trs[o + 3], this.trs[o + 4], this.trs[o + 5], this.trs[o + 6]],
+        [this.trs[o], this.trs[o + 1], this.trs[o + 2]],
+        [this.trs[o + 7], this.trs[o + 8], this.trs[o + 9]],
+      );
       const world = this.worlds.subarray(i * 16, i * 16 + 16);
       if (nd.parent < 0) world.set(local);
       else mat4.multiply(world, this.worlds.subarray(nd.parent * 16, nd.parent * 16 + 16), local);

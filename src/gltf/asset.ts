@@ -114,15 +114,14 @@ export interface MorphTargetDesc {
   tangents: Float32Array | null;
 }
 
-/** A node of the scene graph with its default (unanimated) local transform. */
+/** A node of the scene graph with its default (unanimated) local transform (gltf-transform keeps
+ *  every node as TRS: a `matrix` is decomposed on read, so it animates like any other node). */
 export interface RigNode {
   name: string;
   parent: number; // -1 for a root
   translation: Vec3;
   rotation: Vec4; // xyzw
   scale: Vec3;
-  /** The node's `matrix` when it has one: animations cannot target such a node. */
-  matrix: Float64Array | null;
 }
 
 export interface SkinDesc {

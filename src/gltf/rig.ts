@@ -41,7 +41,6 @@ export function readRig(doc: Document, warnings: string[]): RigInput | null {
     translation: [...n.getTranslation()] as RigNode['translation'],
     rotation: [...n.getRotation()] as RigNode['rotation'],
     scale: [...n.getScale()] as RigNode['scale'],
-    matrix: null, // gltf-transform keeps every node as TRS (a `matrix` is decomposed on read)
   }));
   nodes.forEach((n, i) => {
     for (const c of n.listChildren()) rigNodes[index.get(c)!].parent = i;

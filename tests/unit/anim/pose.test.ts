@@ -4,7 +4,7 @@ import { Pose } from '../../../src/anim/pose';
 import type { RigDesc, RigNode } from '../../../src/gltf/asset';
 
 const node = (parent: number, translation: [number, number, number], rotation: [number, number, number, number] = [0, 0, 0, 1]): RigNode => ({
-  name: '', parent, translation, rotation, scale: [1, 1, 1], matrix: null,
+  name: '', parent, translation, rotation, scale: [1, 1, 1],
 });
 
 /** A child listed before its parent (glTF allows any order), a skin on both, one clip. */
