@@ -152,6 +152,8 @@ export interface RigDesc {
    * clip 0 at which none does.
    */
   rest: { clip: number; time: number } | null;
+  /** Points extreme along 13 directions over every clip (normalised model space; anim/extent.ts), or null. */
+  extent?: Float32Array | null;
 }
 
 /** A point or line primitive: drawn in its material's base colour, never with procedural layers. */

@@ -32,8 +32,15 @@ export async function buildAsset(opened: OpenedSource, progress: Progress): Prom
 
   progress(0.95, 'Centring model');
   await breathe();
-  const bounds = normalise([...primitives, ...lines], rig ? animatedExtent(rig, primitives, lines) : []);
-  if (rig) rig.normalisation = { center: bounds.center, scale: bounds.radius > 0 ? 1 / bounds.radius : 1 };
+  const extent = rig ? animatedExtent(rig, primitives, lines) : [];
+  const bounds = normalise([...primitives, ...lines], extent);
+  if (rig) {
+    rig.normalisation = { center: bounds.center, scale: bounds.radius > 0 ? 1 / bounds.radius : 1 };
+    // The motion's extreme points in the normalised space too: the floor spans the whole motion.
+    const s = rig.normalisation.scale;
+    for (const a of extent) for (let i = 0; i < a.length; i++) a[i] = (a[i] - bounds.center[i % 3]) * s;
+    rig.extent = extent[0] ?? null;
+  }
 
   let triangles = 0;
   let vertices = 0;

@@ -165,6 +165,7 @@ export class GpuModel {
     for (const p of this.primitives) if (p.deform?.warning && !asset.warnings.includes(p.deform.warning)) asset.warnings.push(p.deform.warning);
     const box = positionBox([...asset.primitives, ...asset.lines].map((p) => p.positions));
     this.box = box;
+    this.motionBox = asset.rig?.extent ? positionBox([...asset.primitives.map((p) => p.positions), asset.rig.extent]) : box;
     this.heightRange = box ? [box.min[1], box.max[1]] : [-1, 1];
   }
 
@@ -176,6 +177,9 @@ export class GpuModel {
 
   /** The box of every position (normalised model space, rest pose); null without positions. */
   readonly box: Box | null;
+
+  /** The box of the whole animation (rest pose and every clip's extent), or `box` for a still model: the floor's square. */
+  readonly motionBox: Box | null;
 
   /** Lowest and highest y of the model (normalised model space): the height mask's ends. */
   readonly heightRange: [number, number];

@@ -206,6 +206,36 @@ test.describe('animation', () => {
     expect(await page.evaluate(() => window.patina.info().animation)).toBeNull();
   });
 
+  test("the floor's contact shadow follows the pose", async ({ page }) => {
+    // From under the floor (it is seen from below too): the whole shadow, not only its rim.
+    await boot(page, 'cam=0,-85,3.4,0,0,0&background=808080');
+    await loadDocument(page, animatedBoxDocument('LINEAR'), 'box.glb');
+    /** Mean x of the pixels the floor darkens (floor on against off, same pose). */
+    const shadowX = async (t: number) => {
+      await page.evaluate(() => window.patina.set({ floor: false }));
+      const bare = await shotAt(page, t);
+      await page.evaluate(() => window.patina.set({ floor: true }));
+      const floored = await shotAt(page, t);
+      let sum = 0;
+      let n = 0;
+      for (let i = 0; i < bare.data.length; i += 4) {
+        if (bare.data[i] - floored.data[i] > 8) {
+          sum += (i / 4) % bare.width;
+          n++;
+        }
+      }
+      expect(n).toBeGreaterThan(100);
+      return [sum / n, n];
+    };
+    // The cube slides 1 unit along +x between t = 0 and t = 2; its shadow goes with it, whole (the
+    // floor spans the animation's extent, not only the rest pose's).
+    const [x0, n0] = await shadowX(0);
+    const [x2, n2] = await shadowX(2);
+    expect(x2 - x0).toBeGreaterThan(20);
+    expect(n2).toBeGreaterThan(0.8 * n0);
+    expect(await page.evaluate(() => window.patina.info().floorBakeMs)).not.toBeNull();
+  });
+
   test('the animated extent is framed: the sliding box stays in view at both ends', async ({ page }) => {
     await boot(page);
     await loadDocument(page, animatedBoxDocument('LINEAR'), 'box.glb');

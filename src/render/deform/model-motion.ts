@@ -37,6 +37,11 @@ export class ModelMotion {
     return this.rig.clips;
   }
 
+  /** Names the pose last set: what the floor's contact shadow was baked for. */
+  get poseKey(): string {
+    return `${this.rig.clips.indexOf(this.posed.clip as AnimationClip)}@${this.posed.time}`;
+  }
+
   /** Poses the model at `time` seconds into clip `index` (out of range: the rest pose). */
   setTime(index: number, time: number): void {
     const clip = this.rig.clips[index] ?? null;

@@ -1,17 +1,18 @@
 // The floor under the model and its contact shadow, owned by the app like the environment.
 // The shadow is baked once per model (a depth pass from under the floor, then a separable blur)
-// and only drawn per frame: one quad blended over the background. Context loss: the app drops
-// this object with the dead context; a new one bakes again on the next frame.
+// and only drawn per frame: one quad blended over the background. An animated model's shadow is
+// baked again whenever its pose changes (the depth pass deforms it like the mesh pass). Context
+// loss: the app drops this object with the dead context; a new one bakes again on the next frame.
 
-import type { mat4 } from 'gl-matrix';
+import { mat4 } from 'gl-matrix';
 import { ShaderError } from '../../gl/program';
 import type { Params } from '../../params/schema';
 import type { GpuModel } from '../gpu-model';
-import type { ProgramCache } from '../program-cache';
+import type { Defines, ProgramCache } from '../program-cache';
+import { MESH_VS } from '../renderer';
 import { FULLSCREEN_VS } from '../environment/environment-maps';
 import { floorPlacement, type FloorPlacement } from './floor-placement';
 
-const DEPTH_VS = 'entry/contact-shadow.vert.glsl';
 const DEPTH_FS = 'entry/contact-shadow.frag.glsl';
 const BLUR_FS = 'entry/shadow-blur.frag.glsl';
 const FLOOR_VS = 'entry/floor.vert.glsl';
@@ -26,6 +27,8 @@ const SHADOW_UNIT = 9;
 
 export class Floor {
   private model: GpuModel | null = null;
+  /** The pose the shadow was baked for (ModelMotion.poseKey), for an animated model. */
+  private pose = '';
   private shadow: WebGLTexture | null = null;
   private placement: FloorPlacement | null = null;
   private error: ShaderError | null = null;
@@ -46,14 +49,17 @@ export class Floor {
     return this.placement;
   }
 
-  /** Bakes the contact shadow of `model` unless it is baked already; the bake's error, if any. */
+  /** Bakes the contact shadow of `model` in its current pose unless it is baked already; the bake's error, if any. */
   prepare(model: GpuModel): ShaderError | null {
-    if (model === this.model) return this.error;
+    const pose = model.motion?.poseKey ?? '';
+    if (model === this.model && pose === this.pose) return this.error;
     const t0 = performance.now();
+    const placement = model === this.model && this.placement ? this.placement : floorPlacement(model.motionBox); // the box GpuModel already measured, with the animation's extent
+    this.placement = placement;
     this.model = model;
+    this.pose = pose;
     this.disposeShadow();
-    this.placement = floorPlacement(model.box); // the box GpuModel already measured
-    const baked = bakeContactShadow(this.gl, this.programs, model, this.placement);
+    const baked = bakeContactShadow(this.gl, this.programs, model, placement);
     if (baked instanceof ShaderError) this.error = baked;
     else {
       this.error = null;
@@ -96,6 +102,7 @@ export class Floor {
   dispose(): void {
     this.disposeShadow();
     this.model = null;
+    this.pose = '';
     this.placement = null;
   }
 }
@@ -107,10 +114,19 @@ export function bakeContactShadow(
   model: GpuModel,
   placement: FloorPlacement,
 ): WebGLTexture | ShaderError {
-  const depthProgram = programs.get(DEPTH_VS, DEPTH_FS, {});
   const blurProgram = programs.get(FULLSCREEN_VS, BLUR_FS, {});
-  if (depthProgram instanceof ShaderError) return depthProgram;
   if (blurProgram instanceof ShaderError) return blurProgram;
+  // Per primitive: the mesh vertex stage with its deformation (if any), the depth fragment stage.
+  const depthPrograms = new Map<GpuModel['primitives'][number], ReturnType<ProgramCache['get']>>();
+  for (const prim of model.primitives) {
+    const defines: Defines = { ...(prim.deform?.defines ?? {}) };
+    if (prim.hasTangents) defines.HAS_TANGENTS = true;
+    const p = programs.get(MESH_VS, DEPTH_FS, defines);
+    if (p instanceof ShaderError) return p;
+    depthPrograms.set(prim, p);
+  }
+  const camera = contactShadowCamera(placement);
+  const identity3 = new Float32Array([1, 0, 0, 0, 1, 0, 0, 0, 1]);
 
   const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
   const viewport = gl.getParameter(gl.VIEWPORT) as Int32Array;
@@ -132,11 +148,16 @@ export function bakeContactShadow(
   gl.depthFunc(gl.LESS);
   gl.disable(gl.CULL_FACE);
   gl.disable(gl.BLEND);
-  gl.useProgram(depthProgram.handle);
-  gl.uniform4f(depthProgram.location('u_floor'), placement.centerX, placement.y, placement.centerZ, placement.halfSize);
-  gl.uniform1f(depthProgram.location('u_shadowHeight'), placement.shadowHeight);
   for (const prim of model.primitives) {
     if (prim.material.desc.alphaMode === 'BLEND') continue; // glass casts no contact shadow worth the name
+    const depthProgram = depthPrograms.get(prim) as Exclude<ReturnType<ProgramCache['get']>, ShaderError>;
+    gl.useProgram(depthProgram.handle);
+    gl.uniformMatrix4fv(depthProgram.location('u_viewProjection'), false, camera);
+    gl.uniformMatrix4fv(depthProgram.location('u_model'), false, IDENTITY);
+    gl.uniformMatrix3fv(depthProgram.location('u_normalMatrix'), false, identity3);
+    gl.uniform4f(depthProgram.location('u_floor'), placement.centerX, placement.y, placement.centerZ, placement.halfSize);
+    gl.uniform1f(depthProgram.location('u_shadowHeight'), placement.shadowHeight);
+    if (prim.deform && model.motion) model.motion.bind(depthProgram, prim.deform);
     gl.bindVertexArray(prim.geometry.vao);
     gl.drawElements(prim.mode, prim.geometry.count, gl.UNSIGNED_INT, 0);
   }
@@ -165,6 +186,19 @@ export function bakeContactShadow(
   gl.deleteFramebuffer(b.fbo);
   gl.deleteTexture(b.texture);
   return a.texture;
+}
+
+const IDENTITY = mat4.create();
+
+/**
+ * The depth pass's camera, below the floor looking up: the floor square maps to clip x/y and the
+ * slab from the floor up to shadowHeight to depth −1..1, so the depth test keeps the lowest part.
+ */
+export function contactShadowCamera(f: FloorPlacement): mat4 {
+  const s = 1 / f.halfSize;
+  const h = 2 / f.shadowHeight;
+  // Column-major: clip = ((x − cx)·s, (z − cz)·s, (y − floorY)·h − 1, 1).
+  return mat4.fromValues(s, 0, 0, 0, 0, 0, h, 0, 0, s, 0, 0, -f.centerX * s, -f.centerZ * s, -f.y * h - 1, 1);
 }
 
 /** An RGBA8 SHADOW_SIZE² texture with its framebuffer; clamped and linear, so the blur and the floor filter it. */
