@@ -11,6 +11,9 @@ import { filesFromFileList, type InputFile } from './gltf/load';
 
 export type { BundledModel } from './session';
 
+/** info(): the app's state, and the model's bounding sphere in its file's units (null without a model). */
+export type PatinaInfo = AppInfo & { bounds: { center: [number, number, number]; radius: number } | null };
+
 export interface PatinaApi {
   ready: Promise<void>;
   get(): Params;
@@ -22,7 +25,9 @@ export interface PatinaApi {
   /** Reads the camera, or moves it first (partial pose, or "home"). */
   camera(pose?: Partial<CameraPose> | 'home'): CameraPose;
   screenshot(options?: { scale?: number }): Promise<Blob>;
-  info(): AppInfo;
+  info(): PatinaInfo;
+  /** The current look's noise field, layers and bump as one GLSL ES 3.00 chunk (README, "Export"). */
+  exportShader(): Promise<string>;
   /** Reads the animation clock (seconds), or sets it first; `set` also pauses (play = false). */
   time(seconds?: number): number;
   /** Where a vertex of a triangle primitive is drawn now (canvas CSS px) and its posed and rest positions; null if there is no such vertex. */
@@ -46,7 +51,11 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
       return session.camera();
     },
     screenshot: (options) => app.screenshot(options?.scale ?? 1),
-    info: () => app.info(),
+    info() {
+      const b = app.modelBounds;
+      return { ...app.info(), bounds: b ? { center: [b.center[0], b.center[1], b.center[2]], radius: b.radius } : null };
+    },
+    exportShader: () => session.exportShader(),
     time(seconds) {
       if (seconds !== undefined) {
         store.set({ play: false });

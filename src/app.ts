@@ -184,6 +184,9 @@ export class App {
     return this.asset?.name ?? null;
   }
 
+  /** The model's bounding sphere in its file's units (what normalised model space divides away); null without a model. */
+  get modelBounds(): Asset['bounds'] | null { return this.asset?.bounds ?? null; }
+
   get warnings(): string[] {
     return this.asset?.warnings ?? [];
   }

@@ -140,11 +140,20 @@ export class Session {
     return slug(base.replace(/\.(glb|gltf)$/i, '')) || 'model';
   }
 
-  fileName(kind: 'png' | 'json', scale = 1): string {
+  /**
+   * The current look as one GLSL chunk (the export module loads on first use, outside first
+   * paint): noise field, layers and bump with the parameters' values, see src/export/shader-export.ts.
+   */
+  async exportShader(): Promise<string> {
+    const { exportShader } = await import('./export/shader-export');
+    return exportShader(this.store.get(), { model: this.modelRef ?? this.app.modelName, preset: this.presetId, bounds: this.app.modelBounds });
+  }
+
+  fileName(kind: 'png' | 'json' | 'glsl', scale = 1): string {
     const parts = ['patina', this.modelSlug()];
     if (this.presetId) parts.push(slug(this.presetId));
     const suffix = kind === 'png' && scale !== 1 ? `@${scale}x` : '';
-    return `${parts.join('-')}${kind === 'json' ? '-settings' : ''}${suffix}.${kind}`;
+    return `${parts.join('-')}${kind === 'json' ? '-settings' : ''}${suffix}.${kind}`; // glsl: patina-<model>-<preset>.glsl
   }
 }
 

@@ -1,4 +1,4 @@
-// What the panel's buttons do: copy a link, save a PNG, export / import settings, reset. Every
+// What the panel's buttons do: copy a link, save a PNG, export / import settings, export the shader, reset. Every
 // outcome is a visible message.
 
 import type { Session } from '../session';
@@ -90,6 +90,16 @@ export function createActions(session: Session, messages: Messages, settingsInpu
     },
     importSettings() {
       settingsInput.click();
+    },
+    async exportShader() {
+      try {
+        const text = await session.exportShader();
+        const name = session.fileName('glsl');
+        download(new Blob([text], { type: 'text/plain' }), name);
+        messages.show('info', `Saved ${name}: the noise, layers and bump as one GLSL chunk (how to use it: its header, and the README's "Export").`, 'shader-export', { timeout: 6000 });
+      } catch (e) {
+        messages.show('error', `Could not export the shader: ${errorText(e)}`, 'shader-export');
+      }
     },
     resetAll() {
       session.reset();

@@ -15,6 +15,7 @@ export interface PanelActions {
   savePng(scale: number): void;
   exportSettings(): void;
   importSettings(): void;
+  exportShader(): void;
   resetAll(): void;
   resetGroup(ids: readonly ParamId[]): void;
 }
@@ -160,6 +161,10 @@ export class Panel {
     describe(f.add({ save: () => a.savePng(this.pngScale.scale) }, 'save').name('Save PNG'), 'Downloads the view as a PNG named after the model and the preset.');
     describe(f.add({ exp: () => a.exportSettings() }, 'exp').name('Export settings'), 'Downloads every parameter, the model and the camera as a JSON file.');
     describe(f.add({ imp: () => a.importSettings() }, 'imp').name('Import settings…'), 'Reads a JSON file saved with Export settings. Values out of range are clamped; anything else wrong rejects the file.');
+    describe(
+      f.add({ glsl: () => a.exportShader() }, 'glsl').name('Export shader'),
+      'Downloads the noise, the layers that are on and the bump as one GLSL file to paste into another renderer (three.js example in the README). Placement masks are left out: it applies everywhere.',
+    );
   }
 
   private buildParamFolders(): void {
