@@ -4,6 +4,7 @@
 
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
+import { readFileSync } from 'node:fs';
 import { BUDGET_GZIP_BYTES, formatTable, measure, pageScripts } from '../../scripts/size.mjs';
 
 test('first-paint JavaScript is within the gzip budget', () => {
@@ -20,4 +21,10 @@ test('first paint counts module scripts and modulepreloads, not other tags', () 
     <script src="./assets/classic.js"></script>
     <script type="module" src="https://cdn.example/remote.js"></script>`;
   assert.deepEqual(pageScripts(html), ['assets/main-abc.js', 'assets/shared-def.js']);
+});
+
+test('three.js (a dev dependency of the browser tests) is in no built chunk', () => {
+  // three's module build registers itself as window.__THREE__ and names its classes in messages.
+  const withThree = measure().rows.filter((r) => /__THREE__|THREE\.WebGLRenderer/.test(readFileSync(new URL(`../../dist/${r.file}`, import.meta.url), 'latin1')));
+  assert.deepEqual(withThree.map((r) => r.file), []);
 });
