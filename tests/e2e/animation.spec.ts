@@ -187,15 +187,19 @@ test.describe('animation', () => {
     const info = await page.evaluate(() => window.patina.info());
     expect(info.animation?.playing).toBe(false);
     expect(info.animation?.clipTime).toBe(2);
+    expect(info.pending).toBe(false); // no frame scheduled
+    // Three animation frames later, still none drawn.
     const frames = info.framesDrawn;
-    await page.waitForTimeout(300);
+    await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() => requestAnimationFrame(done)))));
     expect(await page.evaluate(() => window.patina.info().framesDrawn)).toBe(frames);
     // Another animated model without that clip plays its own first one.
     await page.evaluate(() => window.patina.set({ animationClip: 1 }));
     await loadDocument(page, skinnedTubeDocument(), 'tube.glb');
     expect(await page.evaluate(() => window.patina.get().animationClip)).toBe(0);
-    // The finished clip's button offers Play, and Play starts it again.
+    // The finished clip's button offers Play, and Play starts it again (slowly, so the clock
+    // cannot reach the end again before it is read, however busy the machine).
     await expect(page.locator('#timeline-play')).toHaveText('Play');
+    await page.evaluate(() => window.patina.set({ timeSpeed: 0.05 }));
     await page.locator('#timeline-play').click();
     expect(await page.evaluate(() => window.patina.info().animation?.playing)).toBe(true);
     expect(await page.evaluate(() => window.patina.time())).toBeLessThan(1);
