@@ -175,7 +175,11 @@ async function boot(): Promise<void> {
     });
     monitor = panel.monitor;
     // Frame the model in the part of the canvas the panel leaves free (embeds and controls=0 keep the whole canvas).
-    panelInsets = watchPanelInsets({ panel: panelRoot, canvas, toolbar: toolbarEl, isOpen: () => panel.open, onChange: (insets) => app.setViewInsets(insets) });
+    panelInsets = watchPanelInsets({ panel: panelRoot, canvas, toolbar: toolbarEl, isOpen: () => panel.open, onChange: (insets) => {
+      app.setViewInsets(insets);
+      // The timeline centres itself in the same free part (ui/style.css).
+      document.documentElement.style.setProperty('--view-right', `${insets.right}px`);
+    } });
     installHideKey([toolbarEl, panelRoot, document.getElementById('timeline')!], canvas);
     installDropZone(document.body, document.getElementById('drop-hint')!, (files) => void s.load(files).catch(() => {}));
   } else {
