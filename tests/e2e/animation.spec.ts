@@ -2,7 +2,8 @@ import { test, expect, type Page } from '@playwright/test';
 import type { Document, Node } from '@gltf-transform/core';
 import type { PNG } from 'pngjs';
 import { boot, coverage, diffFraction, loseAndRestoreContext, objectDiff, screenshotPng, waitIdle } from './util';
-import { cubeDocument, glb } from './fixtures';
+import { PNG as PNGImage } from 'pngjs';
+import { cubeDocument, glb, quadDocument } from './fixtures';
 import {
   animatedBoxDocument,
   manyJointsDocument,
@@ -327,6 +328,41 @@ test.describe('morph targets and skins on the GPU', () => {
     const d = objectDiff(await shotAt(page, 0), await shotAt(page, 1));
     expect(d.objectPixels).toBeGreaterThan(2000);
     expect(d.fraction).toBeLessThan(0.005);
+  });
+
+  test("a node animated into its mirror image keeps its normal map's bitangent (the handedness flips with it)", async ({ page }) => {
+    await boot(page, 'cam=0,0,3,0,0,0');
+    /** A quad with tangents and a normal map tilted along v, the bitangent (which the handedness w sets). */
+    const tiltedQuad = (withMap = true): Document => {
+      const doc = quadDocument(false);
+      const buffer = doc.getRoot().listBuffers()[0];
+      const prim = doc.getRoot().listMeshes()[0].listPrimitives()[0];
+      prim.setAttribute('TANGENT', doc.createAccessor().setType('VEC4').setBuffer(buffer).setArray(new Float32Array([1, 0, 0, -1, 1, 0, 0, -1, 1, 0, 0, -1, 1, 0, 0, -1])));
+      const png = new PNGImage({ width: 4, height: 4 });
+      for (let i = 0; i < 16; i++) png.data.set([128, 230, 180, 255], i * 4); // (0, 0.8, 0.4) in tangent space
+      const tex = doc.createTexture('tilt').setImage(new Uint8Array(PNGImage.sync.write(png))).setMimeType('image/png');
+      if (withMap) prim.getMaterial()!.setNormalTexture(tex);
+      return doc;
+    };
+    // Mirrored by an animation (x scale 1 → −1) on the GPU, and mirrored in the file (baked, tangent
+    // sign flipped on the CPU): a mirror in x leaves a tilt along y as it was.
+    const animated = tiltedQuad();
+    const node = animated.getRoot().listNodes()[0];
+    const buffer = animated.getRoot().listBuffers()[0];
+    const input = animated.createAccessor().setType('SCALAR').setBuffer(buffer).setArray(new Float32Array([0, 1]));
+    const output = animated.createAccessor().setType('VEC3').setBuffer(buffer).setArray(new Float32Array([1, 1, 1, -1, 1, 1]));
+    const sampler = animated.createAnimationSampler().setInput(input).setOutput(output);
+    animated.createAnimation('flip').addSampler(sampler).addChannel(animated.createAnimationChannel().setTargetNode(node).setTargetPath('scale').setSampler(sampler));
+    await loadDocument(page, animated, 'flip.glb');
+    const gpu = await shotAt(page, 1);
+    const baked = tiltedQuad();
+    baked.getRoot().listNodes()[0].setScale([-1, 1, 1]);
+    await loadDocument(page, baked, 'mirrored.glb');
+    const cpu = await screenshotPng(page);
+    expect(objectDiff(gpu, cpu).fraction).toBeLessThan(0.005);
+    // The tilt is visible at all: without the normal map the picture differs.
+    await loadDocument(page, tiltedQuad(false), 'flat.glb');
+    expect(objectDiff(await screenshotPng(page), cpu).fraction).toBeGreaterThan(0.05);
   });
 
   test('the vertex stage puts a skinned vertex where the CPU mirror does', async ({ page }) => {

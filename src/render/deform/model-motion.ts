@@ -108,6 +108,7 @@ export class ModelMotion {
       let rest = this.restSign.get(d.node);
       if (rest === undefined) this.restSign.set(d.node, (rest = Math.sign(mat4.determinant(new Pose(this.rig).nodeMatrix(d.node))) || 1));
       mirrored = Math.sign(mat4.determinant(m)) === -rest;
+      gl.uniform1f(program.location('u_deformMirror'), mirrored ? -1 : 1);
     }
     const m = deform.morph;
     if (m) {

@@ -44,6 +44,8 @@ layout(location = 13) in vec4 a_jointWeights;
 uniform highp sampler2D u_jointMatrices;
 #else
 uniform mat4 u_deformMatrix;
+// −1 while the node's matrix mirrors relative to the rest pose: the bitangent's handedness flips.
+uniform float u_deformMirror;
 #endif
 #if defined(MORPH_TARGETS) && MORPH_TARGETS > 0
 uniform highp sampler2D u_morphTargets;
@@ -172,7 +174,11 @@ void main() {
   v_uv1 = a_uv1;
 #endif
 #ifdef HAS_TANGENTS
+#if defined(HAS_DEFORM) && !defined(HAS_SKIN)
+  v_tangent = vec4(normalize(mat3(u_model) * tangent), a_tangent.w * u_deformMirror);
+#else
   v_tangent = vec4(normalize(mat3(u_model) * tangent), a_tangent.w);
+#endif
 #endif
 #ifdef HAS_COLOR_0
   v_color = a_color;

@@ -26,7 +26,7 @@ const ENGINE_UNIFORMS = new Set([
   // the vertex AO (render/masks/): its map in the mesh, its depth and gather passes
   'u_vertexAoMap', 'u_vertexAoWidth', 'u_lightViewProjection', 'u_targetSize', 'u_direction', 'u_depthMap', 'u_normalOffset', 'u_depthBias', 'u_maxGap',
   // animation (render/deform/): the node matrix, joint and morph textures, morph weights; point and line sets
-  'u_deformMatrix', 'u_jointMatrices', 'u_morphTargets', 'u_morphWidth', 'u_morphVertices', 'u_morphWeights',
+  'u_deformMatrix', 'u_deformMirror', 'u_jointMatrices', 'u_morphTargets', 'u_morphWidth', 'u_morphVertices', 'u_morphWeights',
   'u_lineMatrix', 'u_pointSize', 'u_roundPoints',
 ]);
 
