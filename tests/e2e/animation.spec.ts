@@ -37,14 +37,20 @@ async function shotAt(page: Page, t: number): Promise<PNG> {
   return screenshotPng(page);
 }
 
-/** Adds an animation whose two keys hold `values` on `path` of `node`: the model's rest pose, played on the GPU. */
-function holdAnimation(doc: Document, node: Node, path: 'weights' | 'rotation', values: number[]): void {
+/** Adds an animation with one LINEAR key per second on `path` of `node`, the values given per key. */
+function keyAnimation(doc: Document, node: Node, path: 'weights' | 'rotation' | 'scale', keys: number[][]): void {
   const buffer = doc.getRoot().listBuffers()[0];
-  const input = doc.createAccessor().setType('SCALAR').setBuffer(buffer).setArray(new Float32Array([0, 1]));
-  const output = doc.createAccessor().setType(path === 'rotation' ? 'VEC4' : 'SCALAR').setBuffer(buffer).setArray(new Float32Array([...values, ...values]));
+  const input = doc.createAccessor().setType('SCALAR').setBuffer(buffer).setArray(Float32Array.from(keys, (_, i) => i));
+  const type = path === 'rotation' ? 'VEC4' : path === 'scale' ? 'VEC3' : 'SCALAR';
+  const output = doc.createAccessor().setType(type).setBuffer(buffer).setArray(new Float32Array(keys.flat()));
   const sampler = doc.createAnimationSampler().setInput(input).setOutput(output).setInterpolation('LINEAR');
   const channel = doc.createAnimationChannel().setTargetNode(node).setTargetPath(path).setSampler(sampler);
-  doc.createAnimation('hold').addSampler(sampler).addChannel(channel);
+  doc.createAnimation(path).addSampler(sampler).addChannel(channel);
+}
+
+/** An animation whose two keys hold `values`: the model's rest pose, played on the GPU. */
+function holdAnimation(doc: Document, node: Node, path: 'weights' | 'rotation', values: number[]): void {
+  keyAnimation(doc, node, path, [values, values]);
 }
 
 function dropAnimations(doc: Document): Document {
@@ -318,12 +324,7 @@ test.describe('morph targets and skins on the GPU', () => {
     await boot(page, 'cam=30,20,3.2,0,0,0');
     // The cube's x scale runs from 1 through 0 to −1; mirrored, the symmetric cube looks as before.
     const doc = cubeDocument(1);
-    const node = doc.getRoot().listNodes()[0];
-    const buffer = doc.getRoot().listBuffers()[0];
-    const input = doc.createAccessor().setType('SCALAR').setBuffer(buffer).setArray(new Float32Array([0, 1]));
-    const output = doc.createAccessor().setType('VEC3').setBuffer(buffer).setArray(new Float32Array([1, 1, 1, -1, 1, 1]));
-    const sampler = doc.createAnimationSampler().setInput(input).setOutput(output);
-    doc.createAnimation('flip').addSampler(sampler).addChannel(doc.createAnimationChannel().setTargetNode(node).setTargetPath('scale').setSampler(sampler));
+    keyAnimation(doc, doc.getRoot().listNodes()[0], 'scale', [[1, 1, 1], [-1, 1, 1]]);
     await loadDocument(page, doc, 'flip.glb');
     const d = objectDiff(await shotAt(page, 0), await shotAt(page, 1));
     expect(d.objectPixels).toBeGreaterThan(2000);
@@ -347,12 +348,7 @@ test.describe('morph targets and skins on the GPU', () => {
     // Mirrored by an animation (x scale 1 → −1) on the GPU, and mirrored in the file (baked, tangent
     // sign flipped on the CPU): a mirror in x leaves a tilt along y as it was.
     const animated = tiltedQuad();
-    const node = animated.getRoot().listNodes()[0];
-    const buffer = animated.getRoot().listBuffers()[0];
-    const input = animated.createAccessor().setType('SCALAR').setBuffer(buffer).setArray(new Float32Array([0, 1]));
-    const output = animated.createAccessor().setType('VEC3').setBuffer(buffer).setArray(new Float32Array([1, 1, 1, -1, 1, 1]));
-    const sampler = animated.createAnimationSampler().setInput(input).setOutput(output);
-    animated.createAnimation('flip').addSampler(sampler).addChannel(animated.createAnimationChannel().setTargetNode(node).setTargetPath('scale').setSampler(sampler));
+    keyAnimation(animated, animated.getRoot().listNodes()[0], 'scale', [[1, 1, 1], [-1, 1, 1]]);
     await loadDocument(page, animated, 'flip.glb');
     const gpu = await shotAt(page, 1);
     const baked = tiltedQuad();
