@@ -23,7 +23,7 @@ test('first paint counts module scripts and modulepreloads, not other tags', () 
   assert.deepEqual(pageScripts(html), ['assets/main-abc.js', 'assets/shared-def.js']);
 });
 
-test('three.js (a dev dependency of the browser tests) is in no built chunk', () => {
+test('three.js (only the interop suite runs it, from ../shared/bench) is in no built chunk', () => {
   // three's module build registers itself as window.__THREE__ and names its classes in messages.
   const withThree = measure().rows.filter((r) => /__THREE__|THREE\.WebGLRenderer/.test(readFileSync(new URL(`../../dist/${r.file}`, import.meta.url), 'latin1')));
   assert.deepEqual(withThree.map((r) => r.file), []);
