@@ -48,15 +48,28 @@ export function animatedExtent(rig: RigDesc, primitives: readonly PrimitiveDesc[
 
   const best = DIRECTIONS.flatMap(() => [-Infinity, Infinity]);
   const points = new Float64Array(DIRECTIONS.length * 2 * 3);
+  // Up to 4 M vertices × 13 directions at load: a plain loop, no closure or array per vertex.
   const fold = (a: Float32Array) => {
     for (let i = 0; i < a.length; i += 3) {
       const x = a[i], y = a[i + 1], z = a[i + 2];
       if (!Number.isFinite(x + y + z)) continue;
-      DIRECTIONS.forEach(([dx, dy, dz], k) => {
-        const s = x * dx + y * dy + z * dz;
-        if (s > best[k * 2]) (best[k * 2] = s), points.set([x, y, z], k * 6);
-        if (s < best[k * 2 + 1]) (best[k * 2 + 1] = s), points.set([x, y, z], k * 6 + 3);
-      });
+      for (let k = 0; k < DIRECTIONS.length; k++) {
+        const d = DIRECTIONS[k];
+        const s = x * d[0] + y * d[1] + z * d[2];
+        const hi = k * 2;
+        if (s > best[hi]) {
+          best[hi] = s;
+          points[k * 6] = x;
+          points[k * 6 + 1] = y;
+          points[k * 6 + 2] = z;
+        }
+        if (s < best[hi + 1]) {
+          best[hi + 1] = s;
+          points[k * 6 + 3] = x;
+          points[k * 6 + 4] = y;
+          points[k * 6 + 5] = z;
+        }
+      }
     }
   };
   const node = new Float32Array(16);

@@ -4,10 +4,11 @@
 // not provide. A skinned mesh is baked in its rest pose (skinned with the default node
 // transforms); a primitive an animation moves also keeps its mesh-local data (DeformDesc).
 
-import type { Accessor, Document, Material, Mesh, Node, Primitive } from '@gltf-transform/core';
+import type { Document, Material, Mesh, Node, Primitive } from '@gltf-transform/core';
 import type { InstancedMesh, Visibility } from '@gltf-transform/extensions';
 import { mat3, mat4, quat } from 'gl-matrix';
 import { LIMITS, ModelError } from './asset';
+import { accessorFloats as readFloat } from './accessor-floats';
 import type { DeformDesc, LineSetDesc, PrimitiveDesc } from './asset';
 import type { RigInput } from './rig';
 import { Pose } from '../anim/pose';
@@ -19,7 +20,6 @@ import {
   resize,
   sequentialIndices,
   splitAtRestart,
-  toFloat32,
   transformDirections,
   transformPoints,
   unrollFan,
@@ -75,12 +75,6 @@ function meshLabel(doc: Document, mesh: Mesh): string {
 function primLabel(doc: Document, mesh: Mesh, prim: Primitive): string {
   const prims = mesh.listPrimitives();
   return prims.length > 1 ? `${meshLabel(doc, mesh)} primitive ${prims.indexOf(prim)}` : meshLabel(doc, mesh);
-}
-
-function readFloat(accessor: Accessor): Float32Array {
-  const array = accessor.getArray();
-  if (!array) return new Float32Array(accessor.getCount() * accessor.getElementSize());
-  return toFloat32(array, accessor.getComponentType(), accessor.getNormalized());
 }
 
 /** Nodes to draw from: the default scene, else every scene, else every root node. */

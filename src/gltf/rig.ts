@@ -3,11 +3,11 @@
 // and which nodes an animation actually moves, so the mesh builder knows which primitives need
 // their deformation data (static ones are baked once, as before).
 
-import type { Accessor, Document, Node } from '@gltf-transform/core';
+import type { Document, Node } from '@gltf-transform/core';
 import type { AnimationClip, RigDesc, RigNode, SkinDesc } from './asset';
 import type { ChannelData, ChannelPath, Interpolation } from '../anim/sampler';
 import { clipDuration } from '../anim/sampler';
-import { toFloat32 } from './geometry';
+import { accessorFloats as floats } from './accessor-floats';
 import { Pose } from '../anim/pose';
 
 export interface RigInput {
@@ -22,12 +22,6 @@ export interface RigInput {
 
 const PATHS = new Set<string>(['translation', 'rotation', 'scale', 'weights']);
 const INTERPOLATIONS = new Set<string>(['STEP', 'LINEAR', 'CUBICSPLINE']);
-
-function floats(a: Accessor): Float32Array {
-  const array = a.getArray();
-  if (!array) return new Float32Array(a.getCount() * a.getElementSize());
-  return toFloat32(array, a.getComponentType(), a.getNormalized());
-}
 
 /** The rig of the document, or null when it has neither animations nor skins. */
 export function readRig(doc: Document, warnings: string[]): RigInput | null {
