@@ -22,6 +22,7 @@ import { readPixelsToPng } from './render/screenshot';
 import { mat4 } from 'gl-matrix';
 import { ModelMaskData } from './render/model-mask-data';
 import type { MeshMaskStatus } from './render/mesh-masks';
+import type { ExportedMaterial, ExportResult } from './export/glb-export';
 
 export type AppState = 'loading' | 'ready' | 'error';
 
@@ -56,6 +57,8 @@ export interface AppInfo {
   animation: AnimationInfo | null;
   /** Point and line sets drawn beside the triangles. */
   lineSets: number;
+  /** The last worn-GLB export (exportGlb): its bytes, texture size, milliseconds and what each material got; null before one. */
+  lastExport: ExportSummary | null;
   /** The fast noise's tiled volume (cells per side, texels per side, bytes, bake ms); null until noiseQuality=fast first draws. */
   noiseVolume: NoiseVolumeInfo | null;
   /** The model's per-vertex ambient occlusion, fraction of its directions done (0 without a model). */
@@ -66,6 +69,14 @@ export interface AppInfo {
   masks: Readonly<MeshMaskStatus>;
   /** Work still under way: a frame scheduled, a model loading, the validator checking one, the mask analysis running or the AO refining. Tests wait for false. */
   pending: boolean;
+}
+
+export interface ExportSummary {
+  bytes: number;
+  size: number;
+  ms: number;
+  materials: ExportedMaterial[];
+  warnings: string[];
 }
 
 export interface AnimationInfo {
@@ -115,6 +126,12 @@ export class App {
   private maskData: ModelMaskData;
   private images: (ImageBitmap | null)[] = [];
   private asset: Asset | null = null;
+  /** The loaded model's files as read (the GLB export reads them again). */
+  private files: ModelFiles | null = null;
+  /** The export under way, if any (one at a time). */
+  private exporting: Promise<unknown> | null = null;
+  /** The last worn-GLB export's report (info().lastExport). */
+  private lastExport: ExportSummary | null = null;
   private scheduled = 0;
   /** Whether the next animation frame draws the scene (requestRender), or only refines the AO. */
   private drawWanted = false;
@@ -212,6 +229,7 @@ export class App {
         this.gpuModel?.dispose();
         this.gpuModel = next;
         this.asset = asset;
+        this.files = files;
         this.images = images;
         this.lastError = null;
         this.camera.setHome(this.cameraHome());
@@ -516,6 +534,42 @@ export class App {
     });
   }
 
+  /**
+   * The loaded model as a GLB whose textures carry every enabled layer (src/export/glb-export.ts,
+   * a lazy chunk): the masks' data is finished first, then each material is baked at `size` px.
+   * One export at a time; the page keeps drawing between its steps.
+   */
+  async exportGlb(options: { size?: number; signal?: AbortSignal; onProgress?: (fraction: number, label: string) => void } = {}): Promise<ExportResult> {
+    if (this.exporting) throw new Error('an export is already under way');
+    if (!this.gpuModel || !this.asset || !this.files) throw new Error('no model is loaded');
+    if (this.lost) throw new Error('the WebGL context is lost');
+    const run = async (): Promise<ExportResult> => {
+      await this.settleMaskData();
+      const module = await import('./export/glb-export').catch((e: unknown) => {
+        throw new Error(`the exporter failed to download (${e instanceof Error ? e.message : String(e)})`);
+      });
+      const model = this.gpuModel;
+      if (!model || !this.asset || !this.files) throw new Error('no model is loaded');
+      const params = this.store.peek();
+      const result = await module.exportGlb(
+        { gl: this.gl, renderer: this.renderer, model, asset: this.asset, files: this.files, params, time: this.time, vertexAo: this.maskData.vertexAo, noiseVolume: this.noiseVolumeFor(params) },
+        options,
+      );
+      this.lastExport = { bytes: result.blob.size, size: result.size, ms: Math.round(result.ms), materials: result.materials, warnings: result.warnings };
+      return result;
+    };
+    this.busy++;
+    const p = run();
+    this.exporting = p;
+    try {
+      return await p;
+    } finally {
+      this.exporting = null;
+      this.busy--;
+      this.requestRender(); // the bake used the GL state
+    }
+  }
+
   info(): AppInfo {
     return {
       renderer: this.lost ? 'context lost' : rendererName(this.gl),
@@ -534,6 +588,7 @@ export class App {
       noiseVolume: this.noiseVolume?.info ?? null,
       animation: this.animationInfo(),
       lineSets: this.gpuModel?.lines.length ?? 0,
+      lastExport: this.lastExport,
       ...this.maskData.info(),
       pending: this.scheduled !== 0 || this.busy > 0 || this.maskData.busy,
     };

@@ -149,7 +149,7 @@ export class Session {
     return exportShader(this.store.get(), { model: this.modelRef ?? this.app.modelName, preset: this.presetId, bounds: this.app.modelBounds });
   }
 
-  fileName(kind: 'png' | 'json' | 'glsl', scale = 1): string {
+  fileName(kind: 'png' | 'json' | 'glsl' | 'glb', scale = 1): string {
     const parts = ['patina', this.modelSlug()];
     if (this.presetId) parts.push(slug(this.presetId));
     const suffix = kind === 'png' && scale !== 1 ? `@${scale}x` : '';

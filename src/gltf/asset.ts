@@ -82,6 +82,25 @@ export interface PrimitiveDesc {
   material: number; // index into Asset.materials, -1 for the glTF default material
   /** How the file's animations and skins move it; absent: it never moves (rest pose only). */
   deform?: DeformDesc;
+  /** Where in the file it comes from (the export writes its results back there); absent for Patina's own meshes. */
+  origin?: PrimitiveOrigin;
+}
+
+/**
+ * A triangle primitive's place in its file: vertex i of the PrimitiveDesc is vertex i of the
+ * file's primitive, and its triangles are the file's, in order (unrolled from strips and fans).
+ */
+export interface PrimitiveOrigin {
+  /** Index in the document's node list of the node that places it; -1 for a mesh shown without a node. */
+  node: number;
+  mesh: number;
+  primitive: number;
+  /** GPU instances merged into it (EXT_mesh_gpu_instancing); 1 otherwise. */
+  instances: number;
+  /** Its node mirrors, so each triangle's second and third corners are swapped relative to the file. */
+  flipped: boolean;
+  /** Skinned: placed by its joints, not by its node. */
+  skinned: boolean;
 }
 
 /**

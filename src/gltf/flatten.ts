@@ -9,7 +9,7 @@ import type { InstancedMesh, Visibility } from '@gltf-transform/extensions';
 import { mat3, mat4, quat } from 'gl-matrix';
 import { LIMITS, ModelError } from './asset';
 import { accessorFloats as readFloat } from './accessor-floats';
-import type { DeformDesc, LineSetDesc, PrimitiveDesc } from './asset';
+import type { DeformDesc, LineSetDesc, PrimitiveDesc, PrimitiveOrigin } from './asset';
 import type { RigInput } from './rig';
 import { Pose } from '../anim/pose';
 import { deformVertices } from '../anim/deform';
@@ -509,6 +509,9 @@ export function flatten(
     }
   }
   const restJoints = new Map<number, Float32Array>();
+  const root = doc.getRoot();
+  const nodeNumber = new Map(root.listNodes().map((n, i) => [n, i]));
+  const meshNumber = new Map(root.listMeshes().map((m, i) => [m, i]));
   let instancedMoving = 0;
   const cache = new Map<Primitive, Decoded | null>();
   const lineCache = new Map<Primitive, Omit<LineSetDesc, 'material'> | null>();
@@ -519,8 +522,17 @@ export function flatten(
     const nodeIndex = p.node && rig ? (rig.index.get(p.node) ?? -1) : -1;
     const skin = p.node?.getSkin() ?? null;
     const skinIndex = skin && rig ? doc.getRoot().listSkins().indexOf(skin) : -1;
-    for (const prim of p.mesh.listPrimitives()) {
+    const meshPrims = p.mesh.listPrimitives();
+    for (const prim of meshPrims) {
       if (p.count === 0) continue;
+      const origin = (flipped: boolean, skinned: boolean): PrimitiveOrigin => ({
+        node: p.node ? (nodeNumber.get(p.node) ?? -1) : -1,
+        mesh: meshNumber.get(p.mesh) ?? -1,
+        primitive: meshPrims.indexOf(prim),
+        instances: p.count,
+        flipped,
+        skinned,
+      });
       const material = prim.getMaterial();
       const index = material ? (materialIndex.get(material) ?? -1) : -1;
       if (isPointsOrLines(prim)) {
@@ -546,7 +558,7 @@ export function flatten(
         const deform = deformDesc(d, nodeIndex, weights, skinIndex);
         dropMissingJoints(deform, s.joints.length, d.label, warnings);
         const moves = s.joints.some((j) => rig!.movingNodes.has(j)) || rig!.morphNodes.has(nodeIndex);
-        const placed = placeSkinned(file, d, deform, joints, index);
+        const placed = { ...placeSkinned(file, d, deform, joints, index), origin: origin(false, true) };
         out.push(moves ? { ...placed, deform } : placed);
         continue;
       }
@@ -554,7 +566,8 @@ export function flatten(
       if (moves && p.count > 1) instancedMoving++;
       const copies = Array.from({ length: p.count }, (_, i) => place(file, d, instanceMatrix(p, i), weights, index));
       // GPU instances become one merged primitive: one draw call, not thousands.
-      const placed = copies.length === 1 ? copies[0] : merge(copies);
+      const flipped = mat3.determinant(mat3.fromMat4(new Float64Array(9), instanceMatrix(p, 0)) as Float64Array) < 0;
+      const placed = { ...(copies.length === 1 ? copies[0] : merge(copies)), origin: origin(flipped, false) };
       out.push(moves && p.count === 1 ? { ...placed, deform: deformDesc(d, nodeIndex, weights, null) } : placed);
     }
   }

@@ -3,7 +3,7 @@
 // own URI loading is never used), so dropped files and URLs go through the same path.
 
 import { GLB_BUFFER, Logger, WebIO } from '@gltf-transform/core';
-import type { Document } from '@gltf-transform/core';
+import type { Document, Extension } from '@gltf-transform/core';
 import { LIMITS, ModelError } from './asset';
 import { checkExtensions, declaredExtensions, decodersNeeded, loadDecoders, READ_EXTENSIONS } from './extensions';
 import type { GltfJson } from './gltf-json';
@@ -15,7 +15,8 @@ import { parseContainer } from './validate-bytes';
 import { checkBounds, checkStructure } from './validate-json';
 import { decodeDataUri, isDataUri, malformedUri } from './uri';
 
-export async function readDocument(src: OpenedSource, progress: Progress, warnings: string[]): Promise<Document> {
+/** `extensions`: what gltf-transform reads (the export passes every one it knows, to write them back). */
+export async function readDocument(src: OpenedSource, progress: Progress, warnings: string[], extensions: (typeof Extension)[] = READ_EXTENSIONS): Promise<Document> {
   const file = src.name;
   progress(0.5, `Reading ${file}`);
   const { json: raw, bin, isGlb } = parseContainer(file, src.bytes, warnings);
@@ -32,7 +33,7 @@ export async function readDocument(src: OpenedSource, progress: Progress, warnin
   const deps = await loadDecoders(file, needed);
   const io = new WebIO()
     .setLogger(new Logger(Logger.Verbosity.SILENT)) // our own warnings are sentences for the page
-    .registerExtensions(READ_EXTENSIONS)
+    .registerExtensions(extensions)
     .registerDependencies(deps);
 
   const jsonDoc = prepareForReader(json, buffers, images, resources, warnings);

@@ -47,6 +47,8 @@ export interface GpuPrimitive {
   centroid: [number, number, number];
   /** The CPU-side primitive (positions, normals, indices): what the vertex AO draws from. */
   source: PrimitiveDesc;
+  /** Vertex i of `source` is vertex fileVertex[i] of the asset's primitive (the mask geometry adds corners); null: the same numbering. */
+  fileVertex: Uint32Array | null;
   /** Its animation data (skin, morph targets, node): null when it never moves. */
   deform: GpuDeform | null;
 }
@@ -145,6 +147,7 @@ export class GpuModel {
         triangles: p.strip ? p.strip.triangles : p.indices.length / 3,
         centroid: centroid(p),
         source: p,
+        fileVertex: null,
         deform: p.deform && kit ? kit.uploadDeform(gl, p.deform) : null,
       });
     }
@@ -205,6 +208,7 @@ export class GpuModel {
       }
       prim.hasMeshMasks = true;
       prim.source = { ...desc, ...arrays }; // what the vertex AO reads: the vertices now on the GPU
+      prim.fileVertex = m.source;
       return arrays;
     });
   }

@@ -122,8 +122,8 @@ export class Renderer {
     this.programs = new ProgramCache(gl, SHADER_SOURCES);
   }
 
-  /** Defines for one primitive under the frame's defines. */
-  private variant(prim: GpuPrimitive, frameDefines: Defines, ao: VertexAoMap | null): Defines {
+  /** Defines for one primitive under the frame's defines (the bake's: in its rest pose, in texture space). */
+  private variant(prim: GpuPrimitive, frameDefines: Defines, ao: VertexAoMap | null, bake = false): Defines {
     const m = prim.material;
     const d: Defines = { ...frameDefines };
     if (ao) d.HAS_VERTEX_AO = true;
@@ -132,7 +132,8 @@ export class Renderer {
     if (prim.hasTangents) d.HAS_TANGENTS = true;
     if (prim.hasColors) d.HAS_COLOR_0 = true;
     if (prim.hasMeshMasks) d.HAS_MESH_MASKS = true; // dropped again unless a mask is drawn (procedural-defines.ts)
-    if (prim.deform) Object.assign(d, prim.deform.defines);
+    if (prim.deform && !bake) Object.assign(d, prim.deform.defines);
+    if (bake) d.BAKE = true;
     for (const { define: name, texture: tex } of materialTextures(m)) {
       if (!tex) continue;
       d[`HAS_${name}_MAP`] = true;
@@ -242,6 +243,36 @@ export class Renderer {
     gl.bindVertexArray(null);
     stats.shaderError = inputs.shaderError;
     return stats;
+  }
+
+  /**
+   * Draws primitives into the bound framebuffer in texture space (BAKE, mesh.frag.glsl's four
+   * targets): each through its own variant, with the frame's uniforms and its material, from
+   * the corner geometry the bake built for it (unindexed; a_bakeUv, a_sourceVertex). The caller
+   * owns the framebuffer, viewport and clear. Returns the first compile error, or null.
+   */
+  bake(items: readonly { prim: GpuPrimitive; geometry: { vao: WebGLVertexArrayObject; count: number } }[], frame: Pick<Frame, 'model' | 'params' | 'time' | 'vertexAo' | 'noiseVolume'>): ShaderError | null {
+    const gl = this.gl;
+    const noise = this.prepareNoiseVolume(frame.noiseVolume ?? null, frame.params, frame.model);
+    if (noise.error) return noise.error;
+    const inputs = this.frameInputs(frame.params, frame.time, null, frame.model, null, undefined, frame.vertexAo ?? null, noise.volume);
+    noise.volume?.bind();
+    gl.disable(gl.DEPTH_TEST);
+    gl.disable(gl.CULL_FACE);
+    gl.disable(gl.BLEND);
+    for (const { prim, geometry } of items) {
+      const ao = inputs.vertexAo?.mapFor(prim) ?? null;
+      const program = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao, true));
+      if (program instanceof ShaderError) return program;
+      gl.useProgram(program.handle);
+      this.uploadFrameUniforms(program, inputs);
+      this.uploadMaterial(program, prim);
+      this.bindVertexAo(program, ao);
+      gl.bindVertexArray(geometry.vao);
+      gl.drawElements(gl.TRIANGLES, geometry.count, gl.UNSIGNED_INT, 0);
+    }
+    gl.bindVertexArray(null);
+    return null;
   }
 
   /** The model's point and line sets: the blended ones or the others (render/line-pass.ts). */

@@ -101,6 +101,30 @@ export function createActions(session: Session, messages: Messages, settingsInpu
         messages.show('error', `Could not export the shader: ${errorText(e)}`, 'shader-export');
       }
     },
+    async exportGlb(size: number) {
+      const controller = new AbortController();
+      const note = messages.show('info', `Exporting the worn GLB (${size} px textures)…`, 'glb-export');
+      const cancel = document.createElement('button');
+      cancel.type = 'button';
+      cancel.className = 'message-action';
+      cancel.textContent = 'Cancel';
+      cancel.addEventListener('click', () => controller.abort());
+      note.querySelector('.message-text')!.after(cancel);
+      try {
+        const result = await session.app.exportGlb({ size, signal: controller.signal, onProgress: (f, label) => messages.setProgress(f, label) });
+        const name = session.fileName('glb');
+        download(result.blob, name);
+        const atlas = result.materials.filter((m) => m.uv === 'atlas');
+        const atlasNote = atlas.length ? ` ${atlas.length} material${atlas.length === 1 ? '' : 's'} got a generated UV atlas (${atlas.map((m) => `${m.name}: ${m.reason}`).join('; ')}).` : '';
+        const warn = result.warnings.length ? ` ${result.warnings.join('; ')}.` : '';
+        messages.show('info', `Saved ${name} (${(result.blob.size / 1048576).toFixed(1)} MB, ${result.materials.length} material${result.materials.length === 1 ? '' : 's'} baked in ${(result.ms / 1000).toFixed(1)} s).${atlasNote}${warn}`, 'glb-export', { timeout: 12000 });
+      } catch (e) {
+        if (e instanceof DOMException && e.name === 'AbortError') messages.show('info', 'The GLB export was cancelled.', 'glb-export', { timeout: 5000 });
+        else messages.show('error', `Could not export the GLB: ${errorText(e)}`, 'glb-export');
+      } finally {
+        messages.setProgress(null);
+      }
+    },
     resetAll() {
       session.reset();
     },

@@ -16,6 +16,7 @@ export interface PanelActions {
   exportSettings(): void;
   importSettings(): void;
   exportShader(): void;
+  exportGlb(size: number): void;
   resetAll(): void;
   resetGroup(ids: readonly ParamId[]): void;
 }
@@ -64,6 +65,7 @@ export class Panel {
   private helps = new Map<string, HTMLElement>();
   private remembered: Remembered;
   private unsubscribe: () => void;
+  private glbSize = { size: 2048 };
   private pngScale = { scale: 1 };
 
   constructor(
@@ -164,6 +166,14 @@ export class Panel {
     describe(
       f.add({ glsl: () => a.exportShader() }, 'glsl').name('Export shader'),
       'Downloads the noise, the layers that are on and the bump as one GLSL file to paste into another renderer (three.js example in the README). Placement masks are left out: it applies everywhere.',
+    );
+    describe(
+      f.add(this.glbSize, 'size', { '512 px': 512, '1024 px': 1024, '2048 px': 2048, '4096 px': 4096 }).name('Texture size'),
+      'Size of each texture the worn GLB carries (base colour, occlusion-roughness-metallic, normal, emission). 4096 px takes about 16× as long as 1024 px.',
+    );
+    describe(
+      f.add({ glb: () => a.exportGlb(this.glbSize.size) }, 'glb').name('Export worn GLB…'),
+      'Bakes every layer that is on — with the placement masks and the file’s own textures — into textures in the model’s UV space, and downloads the model as a GLB that any glTF viewer shows as it looks here (the lighting is the viewer’s). Models without usable UVs get a generated atlas. Cancel from the message it shows.',
     );
   }
 

@@ -9,6 +9,9 @@
 // and sRGB encoding. The in/uniform declarations live here; the small functions before main()
 // only gather them into the chunks' structs.
 //
+// With BAKE (src/export/bake/), nothing is lit: the surface after every layer goes to four
+// targets in texture space instead (bakeTargets below), front-facing whatever the UV winding.
+//
 // Variant defines: HAS_UV0/1, HAS_TANGENTS, HAS_COLOR_0, HAS_VERTEX_AO (v_ao), HAS_*_MAP with *_UV (0|1), ALPHA_MODE
 // (ALPHA_MODE_OPAQUE, _MASK, _BLEND), DOUBLE_SIDED, MATERIAL_OVERRIDE, SHADING, TONEMAP,
 // UNLIT_FLAT, ENVIRONMENT, PROCEDURAL with the schema's procedural defines (src/params/procedural.ts,
@@ -161,7 +164,33 @@ uniform vec3 u_maskUp;
 uniform vec2 u_modelHeightRange;
 #endif
 
+#ifdef BAKE
+layout(location = 0) out vec4 bakeBaseColor;  // sRGB albedo, base alpha
+layout(location = 1) out vec4 bakeOrm;        // occlusion, roughness, metallic (glTF's R, G, B)
+layout(location = 2) out vec4 bakeEmissive;   // linear emission (a float target)
+layout(location = 3) out vec4 bakeNormal;     // world-space shading normal; w = 1: texel covered
+vec4 fragColor; // the lit paths below still assign it; nothing reads it
+#else
 out vec4 fragColor;
+#endif
+
+// The bake draws in texture space, where a mirrored UV chart is a back face on screen.
+bool frontFacing() {
+#ifdef BAKE
+  return true;
+#else
+  return gl_FrontFacing;
+#endif
+}
+
+#ifdef BAKE
+void bakeTargets(SurfacePoint s, vec3 emission, float alpha) {
+  bakeBaseColor = vec4(linearToSrgb(s.albedo), alpha);
+  bakeOrm = vec4(s.ao, s.roughness, s.metallic, 1.0);
+  bakeEmissive = vec4(emission, 1.0);
+  bakeNormal = vec4(s.N, 1.0);
+}
+#endif
 
 // ---- The varyings and uniforms, gathered for the chunks ----------------------------------
 
@@ -220,7 +249,7 @@ GltfTexels gltfTexels(vec2 uv0, vec2 uv1) {
 }
 
 vec3 shadingNormal(vec2 uv0, vec2 uv1) {
-  vec3 N = facingNormal(v_normal, gl_FrontFacing);
+  vec3 N = facingNormal(v_normal, frontFacing());
 #ifdef HAS_NORMAL_MAP
 #ifdef HAS_TANGENTS
   vec4 tangent = v_tangent;
@@ -228,7 +257,7 @@ vec3 shadingNormal(vec2 uv0, vec2 uv1) {
   vec4 tangent = vec4(0.0); // unused: the frame comes from the derivatives
 #endif
   vec2 normalUv = slotUv(u_normalUvTransform, NORMAL_UV, uv0, uv1);
-  N = normalMapped(N, tangent, gl_FrontFacing, v_worldPosition, normalUv, texture(u_normalMap, normalUv).rgb, u_normalScale);
+  N = normalMapped(N, tangent, frontFacing(), v_worldPosition, normalUv, texture(u_normalMap, normalUv).rgb, u_normalScale);
 #endif
   return N;
 }
@@ -308,8 +337,8 @@ void main() {
   GltfFactors factors = gltfFactors();
   GltfTexels texels = gltfTexels(uv0, uv1);
   vec4 baseColor = gltfBaseColor(factors, texels, vertexColor());
-#if ALPHA_MODE == ALPHA_MODE_MASK
-  if (baseColor.a < u_alphaCutoff) discard;
+#if ALPHA_MODE == ALPHA_MODE_MASK && !defined(BAKE)
+  if (baseColor.a < u_alphaCutoff) discard; // the bake keeps the alpha: the viewer cuts it
 #endif
   vec3 V = normalize(u_cameraPosition - v_worldPosition);
   SurfacePoint s = materialSurface(v_worldPosition, shadingNormal(uv0, uv1), V, baseColor, factors, texels, overrideMaterial());
@@ -342,18 +371,29 @@ void main() {
   float relief = applyRelief(s, heightSource.x, threshold, reliefLayer(), masks.relief);
 
   // ---- Nature studies (thesis chapter 1) and pipeline-stage views --------------------------
-#if STUDY == STUDY_CLOUDS || STUDY == STUDY_SUN
+#if (STUDY == STUDY_CLOUDS || STUDY == STUDY_SUN) && defined(BAKE)
+  // An emissive study bakes as light on a black, rough dielectric.
+  bakeTargets(SurfacePoint(s.position, s.N, s.V, vec3(0.0), 0.0, 1.0, 1.0), studyEmissionLinear(field, natureStudy()), 1.0);
+  return;
+#elif STUDY == STUDY_CLOUDS || STUDY == STUDY_SUN
   fragColor = vec4(studyEmission(field, s, natureStudy(), u_exposure), 1.0);
   return;
 #endif
   applyStudyMaterial(s, field, natureStudy());
-#if defined(PLACEMENT_VIEW)
+#if defined(BAKE)
+  // The bake keeps the final material, whatever view the page shows.
+#elif defined(PLACEMENT_VIEW)
   fragColor = vec4(vec3(maskViewValue(placed, masks, placementCurvature(), u_maskCurvature)), 1.0);
   return;
 #elif DEBUG_VIEW != DEBUG_VIEW_FINAL
   fragColor = vec4(debugViewColor(field, height, s, relief, vertexAoVarying()), 1.0);
   return;
 #endif
+#endif
+
+#ifdef BAKE
+  bakeTargets(s, gltfEmissive(factors, texels), baseColor.a);
+  return;
 #endif
 
   // ---- Lighting and output -----------------------------------------------------------------

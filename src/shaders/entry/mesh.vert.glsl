@@ -6,6 +6,9 @@
 // With HAS_DEFORM (an animated, skinned or morphing primitive, geometry/deform.glsl), a_position
 // is the rest pose and the drawn vertex is deformed; the noise reads the rest pose (it stays on
 // the surface) unless NOISE_ANCHOR is NOISE_ANCHOR_SPACE.
+// With BAKE (the texture bake of src/export/bake/), the triangle is drawn where its bake UV
+// (a_bakeUv, glTF orientation) puts it in the texture, unindexed, one vertex per corner:
+// a_sourceVertex names the vertex whose per-vertex data (the AO map) the corner reads.
 
 precision highp float;
 
@@ -13,6 +16,14 @@ precision highp float;
 #if STUDY == STUDY_WATER
 #define WATER_SURFACE
 #endif
+#endif
+
+#ifdef BAKE
+layout(location = 14) in vec2 a_bakeUv;
+layout(location = 15) in float a_sourceVertex;
+#define VERTEX_NUMBER int(a_sourceVertex)
+#else
+#define VERTEX_NUMBER gl_VertexID
 #endif
 
 #ifdef HAS_VERTEX_AO
@@ -195,7 +206,13 @@ void main() {
 #endif
 #endif
 #ifdef HAS_VERTEX_AO
-  v_ao = vertexAo(u_vertexAoMap, u_vertexAoWidth, gl_VertexID);
+  v_ao = vertexAo(u_vertexAoMap, u_vertexAoWidth, VERTEX_NUMBER);
 #endif
+#ifdef BAKE
+  // Texel row v·size counts from the top of the image, as glTF's v does; readPixels returns
+  // rows bottom first, so row 0 read back is v = 0 and the image needs no flip.
+  gl_Position = vec4(a_bakeUv * 2.0 - 1.0, 0.0, 1.0);
+#else
   gl_Position = u_viewProjection * world;
+#endif
 }

@@ -5,6 +5,10 @@
 //   studyEmission(field, s, st, exposure)
 //                               STUDY_CLOUDS and STUDY_SUN are emissive: the displayed colour
 //                               (sRGB-encoded; the sun tone-mapped) that replaces the lit surface
+//   studyEmissionLinear(field, st)
+//                               the same light, linear and before exposure, for the texture bake:
+//                               the sun without its limb darkening (a view-dependent term no
+//                               emissive texture can carry)
 //   applyStudyMaterial(s, field, st)
 //                               STUDY_MARBLE: the vein albedo; STUDY_WATER: the water colour, a
 //                               dielectric; the others leave s as it is
@@ -45,6 +49,16 @@ vec3 studyEmission(NoiseField field, SurfacePoint s, NatureStudy st, float expos
 #elif STUDY == STUDY_SUN
   vec3 sun = sunColor(field.turbulence.x, st.sunColorA, st.sunColorB, st.sunIntensity) * limbDarkening(dot(s.N, s.V), st.limbDarkening);
   return linearToSrgb(toneMap(sun, exposure));
+#else
+  return vec3(0.0);
+#endif
+}
+
+vec3 studyEmissionLinear(NoiseField field, NatureStudy st) {
+#if STUDY == STUDY_CLOUDS
+  return cloudsColor(field.fbm.x, st.skyColor, st.cloudColor, st.cloudCover, st.cloudSoftness);
+#elif STUDY == STUDY_SUN
+  return sunColor(field.turbulence.x, st.sunColorA, st.sunColorB, st.sunIntensity);
 #else
   return vec3(0.0);
 #endif
