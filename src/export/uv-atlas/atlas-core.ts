@@ -50,13 +50,16 @@ export interface AtlasResult {
   meshes: AtlasOutputMesh[];
 }
 
-/** xatlas' progress categories (xatlas.h ProgressCategory), with their share of the whole job. */
+/**
+ * xatlas' progress categories (xatlas.h ProgressCategory: AddMesh, ComputeCharts, PackCharts,
+ * BuildOutputMeshes; computing charts includes flattening them), with their share of the whole job
+ * (measured: charts take ~95 % of a 100k-triangle sphere's time).
+ */
 export const ATLAS_STAGES: readonly { label: string; weight: number }[] = [
-  { label: 'Adding meshes', weight: 0.05 },
-  { label: 'Finding charts', weight: 0.45 },
-  { label: 'Flattening charts', weight: 0.2 },
-  { label: 'Packing charts', weight: 0.25 },
-  { label: 'Building meshes', weight: 0.05 },
+  { label: 'Adding meshes', weight: 0.02 },
+  { label: 'Finding charts', weight: 0.9 },
+  { label: 'Packing charts', weight: 0.06 },
+  { label: 'Building meshes', weight: 0.02 },
 ];
 
 /** Repacks allowed when xatlas' own texel-density estimate misses the resolution. */

@@ -86,10 +86,12 @@ describe('atlasProgress', () => {
     p(0, 100);
     p(1, 50);
     p(1, 20); // never goes back
-    p(4, 100);
+    p(3, 100);
+    p(4, 100); // not a category: ignored
     expect(seen[0]).toBeCloseTo(ATLAS_STAGES[0].weight);
     expect(seen[1]).toBeCloseTo(ATLAS_STAGES[0].weight + ATLAS_STAGES[1].weight / 2);
     expect(seen[2]).toBe(seen[1]);
     expect(seen[3]).toBeCloseTo(1);
+    expect(seen).toHaveLength(4);
   });
 });
