@@ -102,7 +102,7 @@ export class EmbedBridge {
     this.stats.accepted++;
     const { id } = parsed.request;
     try {
-      const result = await this.handle(parsed.request);
+      const result = await this.handle(parsed.request, origin);
       window.parent.postMessage(reply(id, { ok: true, result }), origin);
     } catch (err) {
       window.parent.postMessage(reply(id, { ok: false, error: err instanceof Error ? err.message : String(err) }), origin);
@@ -111,7 +111,7 @@ export class EmbedBridge {
     if (!wasKnown && this.ready) this.emit('ready', { version: API_VERSION, ...this.state() });
   }
 
-  private async handle(req: Request): Promise<unknown> {
+  private async handle(req: Request, origin: string): Promise<unknown> {
     const s = this.session;
     switch (req.type) {
       case 'get':
@@ -132,6 +132,12 @@ export class EmbedBridge {
         const size = { width: Math.round(s.app.canvas.width * req.scale), height: Math.round(s.app.canvas.height * req.scale) };
         const blob = await s.app.screenshot(req.scale);
         return { dataUrl: await blobToDataUrl(blob), ...size };
+      }
+      case 'export': {
+        // A baked GLB runs to tens of MB: only for a host that named itself in allowOrigin=.
+        if (!this.policy.allowsLargeResults(origin)) throw new Error(`export is off for ${origin}: the embed's URL must list this origin in allowOrigin=`);
+        const result = await s.app.exportGlb({ size: req.size });
+        return { glb: result.blob, bytes: result.blob.size, size: result.size, materials: result.materials, warnings: result.warnings };
       }
     }
   }

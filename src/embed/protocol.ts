@@ -31,7 +31,8 @@ export type Request =
   | { id: RequestId; type: 'preset'; name: string }
   | { id: RequestId; type: 'load'; url: string }
   | { id: RequestId; type: 'camera'; camera: Partial<CameraPose> | 'home' | null }
-  | { id: RequestId; type: 'screenshot'; scale: number };
+  | { id: RequestId; type: 'screenshot'; scale: number }
+  | { id: RequestId; type: 'export'; size: number };
 
 export type RequestType = Request['type'];
 
@@ -63,7 +64,11 @@ const PAYLOAD: Record<RequestType, string[]> = {
   load: ['url'],
   camera: ['camera'],
   screenshot: ['scale'],
+  export: ['size'],
 };
+
+/** Texture sizes an `export` request may ask for (as the page's Export worn GLB). */
+export const EXPORT_REQUEST_SIZES: readonly number[] = [512, 1024, 2048, 4096];
 
 const isPlainObject = (v: unknown): v is Record<string, unknown> =>
   typeof v === 'object' && v !== null && !Array.isArray(v) && (Object.getPrototypeOf(v) === Object.prototype || Object.getPrototypeOf(v) === null);
@@ -117,6 +122,11 @@ export function parseRequest(data: unknown): Parsed {
       const scale = data.scale ?? 1;
       if (!finite(scale) || scale < 0.25 || scale > MAX_SCREENSHOT_SCALE) return fail(`scale must be a number from 0.25 to ${MAX_SCREENSHOT_SCALE}`);
       return { ok: true, request: { id, type: 'screenshot', scale } };
+    }
+    case 'export': {
+      const size = data.size ?? 2048;
+      if (!finite(size) || !EXPORT_REQUEST_SIZES.includes(size)) return fail(`size must be one of ${EXPORT_REQUEST_SIZES.join(', ')}`);
+      return { ok: true, request: { id, type: 'export', size } };
     }
   }
 }
@@ -174,6 +184,14 @@ export class OriginPolicy {
     if (this.allowList.length && !this.allowList.includes(origin)) return false;
     if (this.parent && origin !== this.parent) return false;
     return true;
+  }
+
+  /**
+   * Whether this origin may ask for large results (the `export` request): only an origin the
+   * embed's allowOrigin= lists by name, never merely the parent that happens to embed it.
+   */
+  allowsLargeResults(origin: string): boolean {
+    return this.accepts(origin) && this.allowList.includes(origin);
   }
 
   /** Records the origin of an accepted message from the parent (when it was not known). */
