@@ -1,6 +1,7 @@
 // generateAtlas (issue 12): one UV atlas for a set of meshes that share a material's texture set,
 // made by xatlas (WebAssembly) in a worker so the page stays responsive. Lazy: import() this module
-// only when an export needs an atlas; the worker and the wasm (≈150 kB) load with the first call.
+// only when an export needs an atlas; the worker (19 kB gzip) and the wasm (64 kB gzip) load with each
+// call, and the worker ends with it (its memory goes back at once).
 
 import { proxy, wrap, type Remote } from 'comlink';
 import wasmUrl from 'xatlasjs/dist/xatlas.wasm?url';
