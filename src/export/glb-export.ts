@@ -9,7 +9,7 @@
 // otherwise — or with no UVs at all — they get a generated atlas (xatlas, in a worker) as a new
 // UV set. A file with no layer on keeps overlapping UVs, since every copy looks the same.
 
-import { WebIO, type Document, type Material, type Node, type Primitive } from '@gltf-transform/core';
+import { WebIO, type Document, type Material, type Mesh, type Node, type Primitive } from '@gltf-transform/core';
 import { ALL_EXTENSIONS } from '@gltf-transform/extensions';
 import { mat3 } from 'gl-matrix';
 import type { Asset, PrimitiveDesc } from '../gltf/asset';
@@ -126,7 +126,7 @@ export async function exportGlb(ctx: ExportContext, options: ExportOptions = {})
     const key = o.mesh * 1e6 + o.primitive;
     if (placedMesh.has(key) && node) {
       // A second placement of this mesh: it gets its own copy (made once per node).
-      if (node.getMesh() === meshes[o.mesh]) node.setMesh(meshes[o.mesh].clone());
+      if (node.getMesh() === meshes[o.mesh]) node.setMesh(cloneMesh(meshes[o.mesh]));
       mesh = node.getMesh()!;
     }
     placedMesh.add(key);
@@ -178,6 +178,14 @@ export async function exportGlb(ctx: ExportContext, options: ExportOptions = {})
   const bytes = await new WebIO().registerExtensions(ALL_EXTENSIONS).writeBinary(doc);
   progress(1, 'Done');
   return { blob: new Blob([bytes as BlobPart], { type: 'model/gltf-binary' }), size, materials: exported, warnings, ms: performance.now() - t0 };
+}
+
+/** A copy of the mesh with copies of its primitives (Mesh.clone alone shares them), in order. */
+function cloneMesh(mesh: Mesh): Mesh {
+  const copy = mesh.clone();
+  for (const p of copy.listPrimitives()) copy.removePrimitive(p);
+  for (const p of mesh.listPrimitives()) copy.addPrimitive(p.clone());
+  return copy;
 }
 
 /** Draco and meshopt data were decoded on reading; the export writes plain buffers (no encoder is loaded). */

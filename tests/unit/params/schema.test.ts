@@ -28,6 +28,8 @@ const ENGINE_UNIFORMS = new Set([
   // animation (render/deform/): the node matrix, joint and morph textures, morph weights; point and line sets
   'u_deformMatrix', 'u_deformMirror', 'u_jointMatrices', 'u_morphTargets', 'u_morphWidth', 'u_morphVertices', 'u_morphWeights',
   'u_lineMatrix', 'u_pointSize', 'u_roundPoints',
+  // the texture bake of the GLB export (src/export/bake/): its frame, dilation and read-out passes
+  'u_worldNormal', 'u_tangentMatrix', 'u_offsets', 'u_background', 'u_seed',
 ]);
 
 function declaredUniforms(code: string): Set<string> {

@@ -1,0 +1,129 @@
+// Export worn GLB (src/export/glb-export.ts) in the browser: the file it writes passes the Khronos
+// validator, and loaded back with every layer off it looks like the live procedural render it came
+// from — for UVs kept (the sphere's) and for a generated atlas (the vase's overlapping UVs) — while
+// the same model without the bake does not. Also: cancelling, bad sizes, the panel's button and
+// the embed's `export` request. (three.js' GLTFLoader reading it: tests/interop/gltf-loader.spec.ts.)
+
+import { expect, test, type Frame, type Page } from '@playwright/test';
+import type { PNG } from 'pngjs';
+import { createRequire } from 'node:module';
+import { boot, collectErrors, isObjectPixel, screenshotPng, waitIdle } from './util';
+
+const LAYERS = { dirtOn: false, roughnessNoiseOn: false, albedoNoiseOn: false, metallicNoiseOn: false, bumpOn: false, reliefOn: false };
+
+interface ValidatorReport {
+  issues: { numErrors: number; numWarnings: number; messages: { code: string; severity: number; message: string; pointer?: string }[] };
+}
+const validator = createRequire(import.meta.url)('gltf-validator') as { validateBytes(data: Uint8Array, options?: object): Promise<ValidatorReport> };
+
+async function exportBytes(target: Page | Frame, size: number): Promise<Uint8Array> {
+  const b64 = await target.evaluate(async (s) => {
+    const blob = await window.patina.exportGlb({ size: s });
+    const u = new Uint8Array(await blob.arrayBuffer());
+    let bin = '';
+    for (let i = 0; i < u.length; i += 0x8000) bin += String.fromCharCode(...u.subarray(i, i + 0x8000));
+    return btoa(bin);
+  }, size);
+  return new Uint8Array(Buffer.from(b64, 'base64'));
+}
+
+/** Mean and 99th percentile of the largest channel difference over the live image's object pixels. */
+function colourDiff(live: PNG, other: PNG): { mean: number; p99: number; pixels: number } {
+  const d: number[] = [];
+  for (let i = 0; i < live.data.length; i += 4) {
+    if (!isObjectPixel(live.data, i)) continue;
+    d.push(Math.max(...[0, 1, 2].map((k) => Math.abs(live.data[i + k] - other.data[i + k]))));
+  }
+  d.sort((a, b) => a - b);
+  return { mean: d.reduce((a, b) => a + b, 0) / d.length, p99: d[Math.floor(d.length * 0.99)], pixels: d.length };
+}
+
+/** Exports the current look, reloads the GLB with the layers off, and measures it against the live render. */
+async function roundTrip(page: Page, size: number) {
+  const live = await screenshotPng(page);
+  const bytes = await exportBytes(page, size);
+  const report = await validator.validateBytes(bytes, { maxIssues: 100 });
+  const exported = await page.evaluate(() => window.patina.info().lastExport);
+  const original = await page.evaluate(() => window.patina.info().model);
+  // The control: the same model, unbaked, with the layers off.
+  await page.evaluate((off) => window.patina.set({ ...off, materialOverride: false }), LAYERS);
+  await waitIdle(page);
+  const plain = await screenshotPng(page);
+  await page.evaluate(async (b) => window.patina.load([{ name: 'worn.glb', bytes: new Uint8Array(b) }]), [...bytes]);
+  await waitIdle(page);
+  const back = await screenshotPng(page);
+  return { report, exported, original, baked: colourDiff(live, back), unbaked: colourDiff(live, plain) };
+}
+
+const messages = (r: ValidatorReport) => r.issues.messages.filter((m) => m.severity <= 1).map((m) => `${m.code} ${m.pointer ?? ''}: ${m.message}`);
+
+test('a sphere with fBm corrosion (UVs kept) exports a valid GLB that looks like the live render', async ({ page }) => {
+  const errors = collectErrors(page);
+  await boot(page, 'preset=fig18d');
+  await waitIdle(page);
+  const r = await roundTrip(page, 512);
+  expect(messages(r.report)).toEqual([]);
+  expect(r.report.issues.numErrors).toBe(0);
+  expect(r.exported!.materials).toEqual([expect.objectContaining({ uv: 'kept', texCoord: 0, reason: null })]);
+  console.log(`fig18d sphere 512 px: baked mean ${r.baked.mean.toFixed(2)} p99 ${r.baked.p99}; unbaked mean ${r.unbaked.mean.toFixed(2)} p99 ${r.unbaked.p99}; ${r.exported!.ms} ms`);
+  expect(r.baked.mean).toBeLessThan(6);
+  expect(r.baked.p99).toBeLessThan(64);
+  // The bump is what differs without the bake: it must be what the normal map brings back.
+  expect(r.unbaked.mean).toBeGreaterThan(3 * r.baked.mean);
+  expect(errors).toEqual([]);
+});
+
+test('a vase with overlapping UVs gets an atlas as TEXCOORD_1 and still matches the live dirt', async ({ page }) => {
+  const errors = collectErrors(page);
+  await boot(page, 'preset=dusty-vase');
+  await waitIdle(page);
+  const r = await roundTrip(page, 512);
+  expect(messages(r.report)).toEqual([]);
+  expect(r.exported!.materials).toEqual([expect.objectContaining({ uv: 'atlas', texCoord: 1, reason: expect.stringMatching(/overlapping UVs/) })]);
+  console.log(`dusty-vase 512 px: baked mean ${r.baked.mean.toFixed(2)} p99 ${r.baked.p99}; unbaked mean ${r.unbaked.mean.toFixed(2)} p99 ${r.unbaked.p99}; ${r.exported!.ms} ms`);
+  expect(r.baked.mean).toBeLessThan(3);
+  expect(r.baked.p99).toBeLessThan(24);
+  expect(r.unbaked.mean).toBeGreaterThan(3 * r.baked.mean);
+  expect(errors).toEqual([]);
+});
+
+test('an export can be cancelled, refuses sizes it does not make, and leaves the view drawing', async ({ page }) => {
+  await boot(page, 'preset=fig18d');
+  await waitIdle(page);
+  const outcome = await page.evaluate(async () => {
+    const controller = new AbortController();
+    const p = window.patina.exportGlb({ size: 1024, signal: controller.signal });
+    controller.abort();
+    try {
+      await p;
+      return 'finished';
+    } catch (e) {
+      return (e as Error).name;
+    }
+  });
+  expect(outcome).toBe('AbortError');
+  await expect(page.evaluate(() => window.patina.exportGlb({ size: 300 }))).rejects.toThrow(/512, 1024, 2048, 4096/);
+  const before = await page.evaluate(() => window.patina.info().framesDrawn);
+  await page.evaluate(() => window.patina.set({ roughness: 0.3 }));
+  await waitIdle(page);
+  expect(await page.evaluate(() => window.patina.info().framesDrawn)).toBeGreaterThan(before);
+  expect(await page.evaluate(() => window.patina.info().lastError)).toBeNull();
+});
+
+test.describe("Share & save › Export worn GLB…", () => {
+  test.use({ viewport: { width: 900, height: 640 } });
+
+  test('downloads the file, named after model and preset, and says what it did', async ({ page }) => {
+    await boot(page, 'preset=fig18d');
+    await waitIdle(page);
+    const title = page.locator('#controls button.lil-title').filter({ hasText: /^Share & save$/ });
+    if ((await title.getAttribute('aria-expanded')) !== 'true') await title.click();
+    await expect(title).toHaveAttribute('aria-expanded', 'true');
+    await page.locator('#controls .lil-controller', { hasText: 'Texture size' }).locator('select').selectOption({ label: '512 px' });
+    const button = page.getByRole('button', { name: 'Export worn GLB…' });
+    await expect(page.locator(`[id="${await button.getAttribute('aria-describedby')}"]`)).toContainText('UV space');
+    const [download] = await Promise.all([page.waitForEvent('download', { timeout: 120_000 }), button.click()]);
+    expect(download.suggestedFilename()).toBe('patina-sphere-fig18d.glb');
+    await expect(page.locator('.message[data-key="glb-export"]')).toContainText(/Saved patina-sphere-fig18d\.glb \(.* MB, 1 material baked in/);
+  });
+});
