@@ -29,7 +29,7 @@ export interface PatinaApi {
   /** The current look's noise field, layers and bump as one GLSL ES 3.00 chunk (README, "Export"). */
   exportShader(): Promise<string>;
   /** The loaded model as a GLB whose textures carry every enabled layer (README, "Export"); `size` is the texture size in px (512–4096, default 2048). */
-  exportGlb(options?: { size?: number; signal?: AbortSignal }): Promise<Blob>;
+  exportGlb(options?: { size?: number; signal?: AbortSignal; onProgress?: (fraction: number, label: string) => void }): Promise<Blob>;
   /** Reads the animation clock (seconds), or sets it first; `set` also pauses (play = false). */
   time(seconds?: number): number;
   /** Where a vertex of a triangle primitive is drawn now (canvas CSS px) and its posed and rest positions; null if there is no such vertex. */
@@ -58,7 +58,7 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
       return { ...app.info(), bounds: b ? { center: [b.center[0], b.center[1], b.center[2]], radius: b.radius } : null };
     },
     exportShader: () => session.exportShader(),
-    exportGlb: async (options) => (await app.exportGlb({ size: options?.size, signal: options?.signal })).blob,
+    exportGlb: async (options) => (await app.exportGlb({ size: options?.size, signal: options?.signal, onProgress: options?.onProgress })).blob,
     time(seconds) {
       if (seconds !== undefined) {
         store.set({ play: false });

@@ -227,7 +227,7 @@ async function atlasUvs(members: Member[], size: number, signal: AbortSignal | u
   const { generateAtlas } = await import('./uv-atlas');
   const atlas = await generateAtlas(
     members.map((m) => ({ positions: m.desc.positions, normals: m.desc.normals, indices: m.desc.indices })),
-    { resolution: size, padding: Math.max(2, Math.round(size / 256)), signal, onProgress: progress },
+    { resolution: size, padding: Math.max(2, Math.round(size / 1024)), signal, onProgress: progress },
   );
   return atlas.meshes.map((mesh) => {
     const out = new Float32Array(mesh.indices.length * 2);
