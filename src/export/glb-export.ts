@@ -27,7 +27,7 @@ import { deleteGeometry, type Geometry } from '../gl/geometry';
 import { TextureBaker, type BakedChannels, type FrameGeometry } from './bake/texture-bake';
 import { cornerGeometry } from './bake/corner-geometry';
 import { outputGeometry, type OutputGeometry } from './output-geometry';
-import { freeTexCoord, pruneTextures, relayPrimitive, useBakedTextures } from './glb-writer';
+import { freeTexCoord, pruneUnused, relayPrimitive, useBakedTextures } from './glb-writer';
 import { loadMikkTSpace, type GenerateTangents } from './mikktspace';
 import { dropAlpha, encodePng } from './png';
 import { uvLayoutProblem } from './uv-layout';
@@ -171,7 +171,7 @@ export async function exportGlb(ctx: ExportContext, options: ExportOptions = {})
   } finally {
     baker.dispose();
   }
-  pruneTextures(doc);
+  pruneUnused(doc);
   progress(0.96, 'Writing the GLB');
   await breathe();
   check();

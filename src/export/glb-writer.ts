@@ -114,7 +114,9 @@ export function useBakedTextures(doc: Document, material: Material, t: BakedText
   }
 }
 
-/** Textures and images nothing uses any more (the materials' old maps), removed. */
-export function pruneTextures(doc: Document): void {
-  for (const t of doc.getRoot().listTextures()) if (t.listParents().every((p) => p === doc.getRoot())) t.dispose();
+/** Textures (the materials' old maps) and accessors (the primitives' old attributes) nothing uses any more, removed. */
+export function pruneUnused(doc: Document): void {
+  const root = doc.getRoot();
+  for (const t of root.listTextures()) if (t.listParents().every((p) => p === root)) t.dispose();
+  for (const a of root.listAccessors()) if (a.listParents().every((p) => p === root)) a.dispose();
 }
