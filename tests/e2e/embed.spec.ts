@@ -243,3 +243,27 @@ test('an idle embed renders no frames', async ({ page }) => {
   await page.getByRole('button', { name: 'Polished (roughness 0.1)' }).click();
   await expect.poll(() => frame.evaluate(() => window.patina.info().framesDrawn)).toBeGreaterThan(before);
 });
+
+test('the export request answers only a host that allowOrigin= names', async ({ page }) => {
+  const { host } = origins();
+  // Embedded by the host, but not named: refused with the reason.
+  const frame = await openHost(page);
+  await expect(page.locator('#status')).toContainText('ready');
+  const refused = await page.evaluate(() => window.patinaHost.client.request('export', { size: 512 }).then(() => 'answered', (e: Error) => e.message));
+  expect(refused).toMatch(/export is off .*allowOrigin=/);
+  expect(await frame.evaluate(() => window.patina.info().lastExport)).toBeNull();
+  // Named: the GLB arrives as a Blob.
+  const named = await openHost(page, `&allowOrigin=${encodeURIComponent(host)}`);
+  await expect(page.locator('#status')).toContainText('ready');
+  await waitIdle(named);
+  const got = await page.evaluate(async () => {
+    const r = (await window.patinaHost.client.request('export', { size: 512 })) as { glb: Blob; bytes: number; size: number };
+    const magic = new TextDecoder().decode(new Uint8Array(await r.glb.arrayBuffer()).subarray(0, 4));
+    return { isBlob: r.glb instanceof Blob, bytes: r.bytes, blobBytes: r.glb.size, size: r.size, magic };
+  });
+  expect(got).toEqual({ isBlob: true, bytes: got.blobBytes, blobBytes: expect.any(Number), size: 512, magic: 'glTF' });
+  expect(got.bytes).toBeGreaterThan(10_000);
+  // A size the page does not make is refused before anything runs.
+  const bad = await page.evaluate(() => window.patinaHost.client.request('export', { size: 333 }).then(() => 'answered', (e: Error) => e.message));
+  expect(bad).toMatch(/size must be one of 512, 1024, 2048, 4096/);
+});
