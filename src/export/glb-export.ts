@@ -15,7 +15,7 @@ import { mat3 } from 'gl-matrix';
 import type { Asset, PrimitiveDesc } from '../gltf/asset';
 import type { ModelFiles } from '../gltf/load';
 import { readDocument } from '../gltf/read';
-import { computeNormals } from '../gltf/geometry';
+import { computeNormals, flipWinding } from '../gltf/geometry'; // flipWinding swaps corners 1 and 2: its own inverse
 import { accessorFloats } from '../gltf/accessor-floats';
 import { DRACO, MESHOPT } from '../gltf/extensions';
 import { LAYER_PARAMS, type Params } from '../params/schema';
@@ -250,7 +250,7 @@ function layout(m: Member, cornerUv: Float32Array, generateTangents: GenerateTan
   const position = m.docPrim.getAttribute('POSITION')!;
   const positions = accessorFloats(position);
   const normalAccessor = m.docPrim.getAttribute('NORMAL');
-  const fileTriangles = m.desc.origin!.flipped ? unflip(m.desc.indices) : m.desc.indices;
+  const fileTriangles = m.desc.origin!.flipped ? flipWinding(m.desc.indices) : m.desc.indices;
   const computedNormals = normalAccessor ? null : computeNormals(positions, fileTriangles);
   const normals = normalAccessor ? accessorFloats(normalAccessor) : computedNormals!;
   const geometry = outputGeometry({ triangles: m.desc.indices, flipped: m.desc.origin!.flipped, positions, normals, cornerUv }, generateTangents);
@@ -264,15 +264,6 @@ function layout(m: Member, cornerUv: Float32Array, generateTangents: GenerateTan
   geometry.fileVertex.forEach((v, i) => gathered.set(normals.subarray(v * 3, v * 3 + 3), i * 3));
   const frame: FrameGeometry = { normals: gathered, tangents: geometry.tangents, bakeUv: geometry.uv, indices: geometry.indices, normalMatrix: normalMatrix as Float32Array, tangentMatrix: upper as Float32Array };
   return { geometry, frame, computedNormals };
-}
-
-function unflip(indices: Uint32Array): Uint32Array {
-  const out = new Uint32Array(indices);
-  for (let i = 0; i + 2 < out.length; i += 3) {
-    out[i + 1] = indices[i + 2];
-    out[i + 2] = indices[i + 1];
-  }
-  return out;
 }
 
 function bake(ctx: ExportContext, baker: TextureBaker, members: Member[], cornerUvs: Float32Array[], outputs: Layout[]): BakedChannels {
