@@ -154,7 +154,7 @@ export async function exportGlb(ctx: ExportContext, options: ExportOptions = {})
       const outputs = members.map((m, i) => layout(m, cornerUvs[i], generateTangents));
       progress(at(0.35), `${name}: baking ${size}×${size}`);
       await breathe();
-      const channels = bake(ctx, baker, members, cornerUvs, outputs);
+      const channels = await bake(ctx, baker, members, cornerUvs, outputs, options.signal, (f) => progress(at(0.35 + 0.3 * f), `${name}: baking ${size}×${size}`));
       check();
       progress(at(0.7), `${name}: encoding the textures`);
       await breathe();
@@ -266,7 +266,7 @@ function layout(m: Member, cornerUv: Float32Array, generateTangents: GenerateTan
   return { geometry, frame, computedNormals };
 }
 
-function bake(ctx: ExportContext, baker: TextureBaker, members: Member[], cornerUvs: Float32Array[], outputs: Layout[]): BakedChannels {
+async function bake(ctx: ExportContext, baker: TextureBaker, members: Member[], cornerUvs: Float32Array[], outputs: Layout[], signal: AbortSignal | undefined, onProgress: (fraction: number) => void): Promise<BakedChannels> {
   const geometries: Geometry[] = [];
   try {
     const items = members.map((m, i) => {
@@ -274,7 +274,8 @@ function bake(ctx: ExportContext, baker: TextureBaker, members: Member[], corner
       geometries.push(geometry);
       return { prim: m.gpu, geometry };
     });
-    const error = baker.drawSurface(() => ctx.renderer.bake(items, { model: ctx.model, params: ctx.params, time: ctx.time, vertexAo: ctx.vertexAo, noiseVolume: ctx.noiseVolume }));
+    const frame = { model: ctx.model, params: ctx.params, time: ctx.time, vertexAo: ctx.vertexAo, noiseVolume: ctx.noiseVolume };
+    const error = await baker.drawSurface(() => ctx.renderer.bake(items, frame), { signal, onBand: (done, of) => onProgress(done / of) });
     if (error) throw error;
     return baker.finish(outputs.map((o) => o.frame), Math.max(4, Math.round(baker.size / 128)));
   } finally {

@@ -7,7 +7,10 @@
 import { expect, test, type Frame, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { createRequire } from 'node:module';
+import { NodeIO } from '@gltf-transform/core';
+import { ALL_EXTENSIONS, KHRLightsPunctual, KHRMaterialsClearcoat, type Clearcoat } from '@gltf-transform/extensions';
 import { boot, collectErrors, isObjectPixel, screenshotPng, waitIdle } from './util';
+import { quadDocument } from './fixtures';
 
 const LAYERS = { dirtOn: false, roughnessNoiseOn: false, albedoNoiseOn: false, metallicNoiseOn: false, bumpOn: false, reliefOn: false };
 
@@ -66,10 +69,11 @@ test('a sphere with fBm corrosion (UVs kept) exports a valid GLB that looks like
   expect(r.report.issues.numErrors).toBe(0);
   expect(r.exported!.materials).toEqual([expect.objectContaining({ uv: 'kept', texCoord: 0, reason: null })]);
   console.log(`fig18d sphere 512 px: baked mean ${r.baked.mean.toFixed(2)} p99 ${r.baked.p99}; unbaked mean ${r.unbaked.mean.toFixed(2)} p99 ${r.unbaked.p99}; ${r.exported!.ms} ms`);
-  expect(r.baked.mean).toBeLessThan(6);
+  // At 512 px the finest octaves of the bump are at texel scale: the mean is 5.5 (3.96 at 1024).
+  expect(r.baked.mean).toBeLessThan(8);
   expect(r.baked.p99).toBeLessThan(64);
   // The bump is what differs without the bake: it must be what the normal map brings back.
-  expect(r.unbaked.mean).toBeGreaterThan(3 * r.baked.mean);
+  expect(r.unbaked.mean).toBeGreaterThan(5 * r.baked.mean);
   expect(errors).toEqual([]);
 });
 
@@ -83,8 +87,50 @@ test('a vase with overlapping UVs gets an atlas as TEXCOORD_1 and still matches 
   console.log(`dusty-vase 512 px: baked mean ${r.baked.mean.toFixed(2)} p99 ${r.baked.p99}; unbaked mean ${r.unbaked.mean.toFixed(2)} p99 ${r.unbaked.p99}; ${r.exported!.ms} ms`);
   expect(r.baked.mean).toBeLessThan(3);
   expect(r.baked.p99).toBeLessThan(24);
-  expect(r.unbaked.mean).toBeGreaterThan(3 * r.baked.mean);
+  expect(r.unbaked.mean).toBeGreaterThan(10 * r.baked.mean);
   expect(errors).toEqual([]);
+});
+
+test('what the export does not bake is written back as it was: names, the node tree, animation, camera, light, clearcoat', async ({ page }) => {
+  const doc = quadDocument(true);
+  const root = doc.getRoot();
+  const node = root.listNodes()[0];
+  const parent = doc.createNode('rig root').addChild(node);
+  root.listScenes()[0].removeChild(node).addChild(parent);
+  const camera = doc.createCamera('a camera').setType('perspective').setYFov(0.8).setZNear(0.1);
+  parent.addChild(doc.createNode('camera node').setCamera(camera).setTranslation([0, 0, 4]));
+  const light = doc.createExtension(KHRLightsPunctual).createLight('a lamp').setType('point').setIntensity(3);
+  parent.addChild(doc.createNode('lamp node').setExtension('KHR_lights_punctual', light));
+  const material = root.listMaterials()[0];
+  material.setExtension('KHR_materials_clearcoat', doc.createExtension(KHRMaterialsClearcoat).createClearcoat().setClearcoatFactor(0.7));
+  const buffer = root.listBuffers()[0];
+  const times = doc.createAccessor().setType('SCALAR').setArray(new Float32Array([0, 1])).setBuffer(buffer);
+  const turns = doc.createAccessor().setType('VEC4').setArray(new Float32Array([0, 0, 0, 1, 0, 0.383, 0, 0.924])).setBuffer(buffer);
+  const sampler = doc.createAnimationSampler().setInput(times).setOutput(turns).setInterpolation('LINEAR');
+  doc.createAnimation('spin').addSampler(sampler).addChannel(doc.createAnimationChannel().setTargetNode(parent).setTargetPath('rotation').setSampler(sampler));
+
+  await boot(page, 'model=sphere');
+  await waitIdle(page);
+  const bytes = [...(await new NodeIO().registerExtensions(ALL_EXTENSIONS).writeBinary(doc))];
+  await page.evaluate(async (b) => window.patina.load([{ name: 'kept.glb', bytes: new Uint8Array(b) }]), bytes);
+  await page.evaluate(() => window.patina.set({ dirtOn: true, dirtAmount: 1, play: false }));
+  await waitIdle(page);
+  const out = await new NodeIO().registerExtensions(ALL_EXTENSIONS).readBinary(await exportBytes(page, 512));
+  const r = out.getRoot();
+  expect(r.listNodes().map((n) => n.getName()).sort()).toEqual(['camera node', 'lamp node', 'quad', 'rig root']);
+  expect(r.listNodes().find((n) => n.getName() === 'quad')!.getParentNode()!.getName()).toBe('rig root');
+  expect(r.listMeshes().map((m) => m.getName())).toEqual(['quad']);
+  expect(r.listMaterials().map((m) => m.getName())).toEqual(['checker']);
+  expect(r.listAnimations().map((a) => [a.getName(), a.listChannels().length, a.listChannels()[0].getTargetNode()!.getName()])).toEqual([['spin', 1, 'rig root']]);
+  expect(r.listCameras().map((c) => [c.getName(), c.getYFov()])).toEqual([['a camera', expect.closeTo(0.8, 5)]]);
+  expect(r.listNodes().find((n) => n.getName() === 'lamp node')!.getExtension<{ getIntensity(): number }>('KHR_lights_punctual')!.getIntensity()).toBe(3);
+  const m = r.listMaterials()[0];
+  expect(m.getExtension<Clearcoat>('KHR_materials_clearcoat')!.getClearcoatFactor()).toBeCloseTo(0.7, 5);
+  // The checker texture is baked in (with the dirt): one new base colour, the old one gone.
+  expect(m.getBaseColorTexture()!.getName()).toBe('checker baseColor');
+  expect(r.listTextures().map((t) => t.getName()).sort()).toEqual(['checker baseColor', 'checker normal', 'checker occlusionRoughnessMetallic']);
+  const prim = r.listMeshes()[0].listPrimitives()[0];
+  expect(prim.listSemantics().sort()).toEqual(['NORMAL', 'POSITION', 'TANGENT', 'TEXCOORD_0']);
 });
 
 test('an export can be cancelled, refuses sizes it does not make, and leaves the view drawing', async ({ page }) => {

@@ -96,16 +96,50 @@ export class TextureBaker {
 
   /**
    * Pass 1: the caller draws the material's primitives (Renderer.bake) into the four cleared
-   * targets. Returns its compile error, if any.
+   * targets, in bands of rows (a scissor each), waiting for the GPU between bands without
+   * blocking: a 2048² bake of a big model is tens of seconds of software rendering, and the page
+   * must keep answering (and the export stay cancellable) meanwhile. Returns the compile error, if any.
    */
-  drawSurface(draw: () => ShaderError | null): ShaderError | null {
+  async drawSurface(draw: () => ShaderError | null, options: { bands?: number; signal?: AbortSignal; onBand?: (done: number, of: number) => void } = {}): Promise<ShaderError | null> {
     const gl = this.gl;
+    const bands = Math.max(1, Math.min(this.size, options.bands ?? Math.ceil(this.size / 256)));
     this.bindTargets(this.targets.map((t) => t.texture));
     gl.clearColor(0, 0, 0, 0);
     gl.clear(gl.COLOR_BUFFER_BIT);
-    const error = draw();
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    return error;
+    try {
+      for (let b = 0; b < bands; b++) {
+        if (options.signal?.aborted) throw new DOMException('The export was cancelled', 'AbortError');
+        const y0 = Math.floor((b * this.size) / bands);
+        const y1 = Math.floor(((b + 1) * this.size) / bands);
+        this.bindTargets(this.targets.map((t) => t.texture));
+        gl.enable(gl.SCISSOR_TEST);
+        gl.scissor(0, y0, this.size, y1 - y0);
+        const error = draw();
+        gl.disable(gl.SCISSOR_TEST);
+        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        if (error) return error;
+        await this.gpuDone();
+        options.onBand?.(b + 1, bands);
+      }
+      return null;
+    } finally {
+      gl.disable(gl.SCISSOR_TEST);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    }
+  }
+
+  /** Resolves once the GPU has finished what was sent, polling a fence between tasks (never a blocking wait). */
+  private async gpuDone(): Promise<void> {
+    const gl = this.gl;
+    const sync = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    if (!sync) return;
+    gl.flush();
+    try {
+      while (gl.clientWaitSync(sync, 0, 0) === gl.TIMEOUT_EXPIRED) await new Promise((resolve) => setTimeout(resolve, 4));
+    } finally {
+      gl.deleteSync(sync);
+    }
   }
 
   /**
