@@ -133,6 +133,22 @@ test('what the export does not bake is written back as it was: names, the node t
   expect(prim.listSemantics().sort()).toEqual(['NORMAL', 'POSITION', 'TANGENT', 'TEXCOORD_0']);
 });
 
+test('the sun study bakes as emission on a black dielectric, its peak in the emissive factor or emissive_strength', async ({ page }) => {
+  await boot(page, 'preset=sun-surface&play=0');
+  await waitIdle(page);
+  const out = await new NodeIO().registerExtensions(ALL_EXTENSIONS).readBinary(await exportBytes(page, 512));
+  const m = out.getRoot().listMaterials()[0];
+  expect(m.getEmissiveTexture()!.getName()).toMatch(/emissive$/);
+  const strength = m.getExtension<{ getEmissiveStrength(): number }>('KHR_materials_emissive_strength');
+  const peak = strength ? strength.getEmissiveStrength() : Math.max(...m.getEmissiveFactor());
+  expect(peak).toBeGreaterThan(0.5);
+  // The base colour under the light is black: the texture's texels are (near) 0.
+  const png = (await import('pngjs')).PNG.sync.read(Buffer.from(m.getBaseColorTexture()!.getImage()!));
+  let max = 0;
+  for (let i = 0; i < png.data.length; i += 4) max = Math.max(max, png.data[i], png.data[i + 1], png.data[i + 2]);
+  expect(max).toBe(0);
+});
+
 test('an export can be cancelled, refuses sizes it does not make, and leaves the view drawing', async ({ page }) => {
   await boot(page, 'preset=fig18d');
   await waitIdle(page);
