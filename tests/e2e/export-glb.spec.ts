@@ -8,7 +8,7 @@ import { expect, test, type Frame, type Page } from '@playwright/test';
 import type { PNG } from 'pngjs';
 import { createRequire } from 'node:module';
 import { NodeIO } from '@gltf-transform/core';
-import { ALL_EXTENSIONS, KHRLightsPunctual, KHRMaterialsClearcoat, type Clearcoat } from '@gltf-transform/extensions';
+import { ALL_EXTENSIONS, KHRLightsPunctual, KHRMaterialsClearcoat, type Clearcoat, type EmissiveStrength, type Light } from '@gltf-transform/extensions';
 import { boot, collectErrors, isObjectPixel, screenshotPng, waitIdle } from './util';
 import { quadDocument } from './fixtures';
 
@@ -123,7 +123,7 @@ test('what the export does not bake is written back as it was: names, the node t
   expect(r.listMaterials().map((m) => m.getName())).toEqual(['checker']);
   expect(r.listAnimations().map((a) => [a.getName(), a.listChannels().length, a.listChannels()[0].getTargetNode()!.getName()])).toEqual([['spin', 1, 'rig root']]);
   expect(r.listCameras().map((c) => [c.getName(), c.getYFov()])).toEqual([['a camera', expect.closeTo(0.8, 5)]]);
-  expect(r.listNodes().find((n) => n.getName() === 'lamp node')!.getExtension<{ getIntensity(): number }>('KHR_lights_punctual')!.getIntensity()).toBe(3);
+  expect(r.listNodes().find((n) => n.getName() === 'lamp node')!.getExtension<Light>('KHR_lights_punctual')!.getIntensity()).toBe(3);
   const m = r.listMaterials()[0];
   expect(m.getExtension<Clearcoat>('KHR_materials_clearcoat')!.getClearcoatFactor()).toBeCloseTo(0.7, 5);
   // The checker texture is baked in (with the dirt): one new base colour, the old one gone.
@@ -139,7 +139,7 @@ test('the sun study bakes as emission on a black dielectric, its peak in the emi
   const out = await new NodeIO().registerExtensions(ALL_EXTENSIONS).readBinary(await exportBytes(page, 512));
   const m = out.getRoot().listMaterials()[0];
   expect(m.getEmissiveTexture()!.getName()).toMatch(/emissive$/);
-  const strength = m.getExtension<{ getEmissiveStrength(): number }>('KHR_materials_emissive_strength');
+  const strength = m.getExtension<EmissiveStrength>('KHR_materials_emissive_strength');
   const peak = strength ? strength.getEmissiveStrength() : Math.max(...m.getEmissiveFactor());
   expect(peak).toBeGreaterThan(0.5);
   // The base colour under the light is black: the texture's texels are (near) 0.
