@@ -8,6 +8,7 @@ import type { CheckedPartial } from './params/validate';
 import type { CameraPose } from './params/camera-pose';
 import type { BundledModel, Session } from './session';
 import { filesFromFileList, type InputFile } from './gltf/load';
+import type { CompareResult, Comparisons, SweepResult } from './compare/comparisons';
 
 export type { BundledModel } from './session';
 
@@ -34,9 +35,13 @@ export interface PatinaApi {
   time(seconds?: number): number;
   /** Where a vertex of a triangle primitive is drawn now (canvas CSS px) and its posed and rest positions; null if there is no such vertex. */
   locateVertex(primitive: number, vertex: number): ReturnType<App['locateVertex']>;
+  /** Split view: side B a preset id or `param:value`, A the current settings; null closes. Resolves once both sides are drawn. */
+  compare(spec: string | null): Promise<CompareResult | null>;
+  /** Sweep sheet of one or two parameters (`id:v1,v2[;id2:w1,w2]`); null closes. Resolves once every tile is drawn. */
+  sweep(spec: string | null): Promise<SweepResult | null>;
 }
 
-export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>): PatinaApi {
+export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>, comparisons: Comparisons): PatinaApi {
   return {
     ready,
     get: () => store.get(),
@@ -67,5 +72,7 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
       return app.time;
     },
     locateVertex: (primitive, vertex) => app.locateVertex(primitive, vertex),
+    compare: (spec) => comparisons.compare(spec),
+    sweep: (spec) => comparisons.sweep(spec),
   };
 }

@@ -18,7 +18,7 @@ import { ParamStore } from './params/store';
 import { num, type Params } from './params/schema';
 import { ModelError, type Asset } from './gltf/asset';
 import { loadModel, type ModelFiles, type ModelSource } from './gltf/load';
-import { readPixelsToPng } from './render/screenshot';
+import { readPixelsToPng, renderToImageData } from './render/screenshot';
 import { mat4 } from 'gl-matrix';
 import { ModelMaskData } from './render/model-mask-data';
 import type { MeshMaskStatus } from './render/mesh-masks';
@@ -93,6 +93,14 @@ export interface AnimationInfo {
   morphTargets: number;
 }
 
+/** The split view (src/compare): side A, the store's parameters, left of `at`; side B right of it. */
+export interface SplitFrame {
+  /** Side B's parameters. */
+  params: Readonly<Params>;
+  /** The divider, a fraction of the canvas width from its left edge. */
+  at: number;
+}
+
 export interface AppOptions {
   antialias: boolean;
   maxPixelRatio: number;
@@ -149,6 +157,12 @@ export class App {
   private water: WaterScene | null = null;
   /** The environment light, created when an environment is first asked for; rebuilt from the parameters after context loss. */
   private environment: Environment | null = null;
+  /** A second environment for renders with other parameters (split view's side B, sweep tiles), so the two do not rebuild each other's. */
+  private otherEnvironment: Environment | null = null;
+  /** The split view, while one is shown: every frame and screenshot draws both sides. */
+  private split: SplitFrame | null = null;
+  /** Called after every frame drawn to the canvas (the split view's heat map). */
+  private drawnListeners = new Set<() => void>();
   /** The floor and the model's contact shadow, created when the floor is first shown; baked again after context loss. */
   private floor: Floor | null = null;
   /** The fast noise's volume, created when noiseQuality=fast first draws; baked again after context loss. */
@@ -357,7 +371,7 @@ export class App {
     if (this.lost) return;
     const t0 = performance.now();
     this.resize();
-    const stats = this.renderer.render(this.frameDescription(this.canvas.width, this.canvas.height));
+    const stats = this.drawScene(this.canvas.width, this.canvas.height);
     this.stats = stats;
     this.reportShaderError(stats.shaderError);
     this.framesDrawn++;
@@ -365,6 +379,46 @@ export class App {
     const waiters = this.frameWaiters;
     this.frameWaiters = [];
     for (const w of waiters) w();
+    for (const l of this.drawnListeners) l();
+  }
+
+  /** The whole frame, or under a split view side A left of the divider and side B right of it (same camera, one viewport). */
+  private drawScene(width: number, height: number): ReturnType<Renderer['render']> {
+    const split = this.split;
+    if (!split) return this.renderer.render(this.frameDescription(width, height));
+    const x = Math.round(Math.min(1, Math.max(0, split.at)) * width);
+    const a = this.renderer.render({ ...this.frameDescription(width, height), scissor: [0, 0, x, height] });
+    const b = this.renderer.render({ ...this.frameDescription(width, height, split.params, 'other'), scissor: [x, 0, width - x, height] });
+    return { drawCalls: a.drawCalls + b.drawCalls, triangles: a.triangles + b.triangles, shaderError: a.shaderError ?? b.shaderError };
+  }
+
+  /** Shows a split view (side B's parameters and the divider), or the single view again (null). Redraws. */
+  setSplit(split: SplitFrame | null): void {
+    this.split = split ? { params: split.params, at: split.at } : null;
+    this.requestRender();
+  }
+
+  /** Calls `listener` after every frame drawn to the canvas; returns the unsubscribe. */
+  onDrawn(listener: () => void): () => void {
+    this.drawnListeners.add(listener);
+    return () => this.drawnListeners.delete(listener);
+  }
+
+  /**
+   * One render with `params` instead of the store's, off-screen at `width` × `height` with the
+   * current model, camera and clock, read back (top row first). `insets: false` frames the model in
+   * the whole image instead of the part the panel leaves free (sweep tiles).
+   */
+  renderImage(params: Readonly<Params>, width: number, height: number, options: { insets?: boolean } = {}): ImageData {
+    if (this.lost) throw new Error('the WebGL context is lost');
+    return renderToImageData(this.gl, width, height, (w, h) => {
+      this.renderer.render(this.frameDescription(w, h, params, 'other', options.insets ?? true));
+    });
+  }
+
+  /** CSS pixels of the canvas the UI covers on each side (setViewInsets). */
+  get insets(): Readonly<{ left: number; right: number; top: number; bottom: number }> {
+    return { ...this.viewInsets };
   }
 
   /**
@@ -485,16 +539,15 @@ export class App {
   }
 
   /** The frame to draw now: the renderer keeps no scene state of its own. */
-  private frameDescription(width: number, height: number): Frame {
-    const params = this.store.peek();
+  private frameDescription(width: number, height: number, params: Readonly<Params> = this.store.peek(), slot: 'main' | 'other' = 'main', insets = true): Frame {
     // Insets as fractions of the canvas' CSS size: a screenshot at any scale frames alike.
-    const { left, right, top, bottom } = this.viewInsets;
+    const { left, right, top, bottom } = insets ? this.viewInsets : { left: 0, right: 0, top: 0, bottom: 0 };
     const cssW = this.canvas.clientWidth || 1;
     const cssH = this.canvas.clientHeight || 1;
     this.camera.setInsets({ left: left / cssW, right: right / cssW, top: top / cssH, bottom: bottom / cssH });
     let scene = null;
     if (params.study === 'water') scene = this.water ??= new WaterScene(this.gl, this.renderer.programs);
-    const environment = this.environmentFor(params);
+    const environment = this.environmentFor(params, slot);
     const floor = params.floor ? (this.floor ??= new Floor(this.gl, this.renderer.programs)) : null;
     this.maskData.need(params);
     const noiseVolume = this.noiseVolumeFor(params);
@@ -507,8 +560,12 @@ export class App {
     return (this.noiseVolume ??= new NoiseVolume(this.gl, this.renderer.programs));
   }
 
-  private environmentFor(params: Readonly<Params>): Environment | null {
+  private environmentFor(params: Readonly<Params>, slot: 'main' | 'other' = 'main'): Environment | null {
     if (params.environment === 'none') return null;
+    // The other renders share the main environment when they ask for the same one (no second build).
+    if (slot === 'other' && params.environment !== this.store.peek().environment) {
+      return (this.otherEnvironment ??= new Environment(this.gl, this.renderer.programs));
+    }
     return (this.environment ??= new Environment(this.gl, this.renderer.programs));
   }
 
@@ -530,7 +587,7 @@ export class App {
     const w = Math.round(this.canvas.width * scale);
     const h = Math.round(this.canvas.height * scale);
     return readPixelsToPng(this.gl, w, h, (width, height) => {
-      this.renderer.render(this.frameDescription(width, height));
+      this.drawScene(width, height);
     });
   }
 
@@ -645,6 +702,7 @@ export class App {
       this.maskData.contextLost();
       this.water = null;
       this.environment = null;
+      this.otherEnvironment = null;
       this.floor = null;
       this.noiseVolume = null;
     };
@@ -674,6 +732,7 @@ export class App {
     this.gpuModel?.dispose();
     this.water?.dispose();
     this.environment?.dispose();
+    this.otherEnvironment?.dispose();
     this.floor?.dispose();
     this.noiseVolume?.dispose();
     this.renderer.dispose();

@@ -27,6 +27,7 @@ import { EmbedBridge, discoverParentOrigin } from './embed/bridge';
 import { OriginPolicy, eventMessage } from './embed/protocol';
 import { installEmbedOverlay } from './embed/overlay';
 import { startBench } from './bench';
+import { Comparisons } from './compare/comparisons';
 
 declare global {
   interface Window {
@@ -198,7 +199,15 @@ async function boot(): Promise<void> {
       // The first load frames the model (camera home); a camera from the link goes on top.
       if (fromUrl.camera) s.setCamera(fromUrl.camera);
     });
-  window.patina = createApi(app, store, s, ready);
+  const comparisons = new Comparisons(app, store, s, {
+    stage,
+    report: (message) => {
+      messages.clearGroup('compare');
+      if (message) messages.show('error', message, undefined, { group: 'compare' });
+    },
+  });
+  window.patina = createApi(app, store, s, ready, comparisons);
+  void ready.then(() => comparisons.openFromUrl(url.searchParams));
   if (!page.embed) void ready.then(() => startUrlSync(s));
   if (window.parent !== window) {
     const bridge = new EmbedBridge(s, page.allowOrigins);

@@ -117,19 +117,20 @@ export class Session {
     return this.store.get();
   }
 
-  shareState(): ShareState {
-    return { params: this.store.peek(), model: this.modelRef, camera: this.cameraIfMoved(), preset: this.presetId };
+  /** What the link carries; `params` instead of the store's (a sweep tile's link). */
+  shareState(params: Readonly<Params> = this.store.peek()): ShareState {
+    return { params, model: this.modelRef, camera: this.cameraIfMoved(), preset: this.presetId };
   }
 
-  /** The query for the current state, keeping the page's other keys. */
-  query(pageUrl: URL, options: { forFullApp?: boolean } = {}): string {
+  /** The query for the current state (or with other `params`), keeping the page's other keys. */
+  query(pageUrl: URL, options: { forFullApp?: boolean; params?: Readonly<Params> } = {}): string {
     const base = new URLSearchParams(pageUrl.search);
     if (options.forFullApp) for (const k of EMBED_ONLY_KEYS) base.delete(k);
-    return queryString(writeUrl(base, this.shareState(), { defaultModel: this.defaultModel }));
+    return queryString(writeUrl(base, this.shareState(options.params), { defaultModel: this.defaultModel }));
   }
 
-  /** Absolute URL that reproduces the current picture. */
-  link(pageUrl: URL, options: { forFullApp?: boolean } = {}): string {
+  /** Absolute URL that reproduces the current picture (or the one with other `params`). */
+  link(pageUrl: URL, options: { forFullApp?: boolean; params?: Readonly<Params> } = {}): string {
     return `${pageUrl.origin}${pageUrl.pathname}${this.query(pageUrl, options)}`;
   }
 

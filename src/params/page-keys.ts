@@ -25,6 +25,8 @@ export const PAGE_KEYS = [
   { key: 'h', meaning: 'benchmark canvas height' },
   { key: 'waterRes', meaning: 'benchmark water grid resolution' },
   { key: 't', meaning: 'animation clock frozen at this many seconds' },
+  { key: 'compare', meaning: 'split view: side B is a preset (compare=fig12-phong) or one change (compare=shading:phong)' },
+  { key: 'sweep', meaning: 'sweep sheet of one or two parameters (sweep=metallic:0,0.5,1;roughness:0.1,0.5,0.9)' },
 ] as const satisfies readonly PageKey[];
 
 export type PageKeyName = (typeof PAGE_KEYS)[number]['key'];

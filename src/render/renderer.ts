@@ -63,6 +63,9 @@ export interface Frame {
   transparent: boolean;
   width: number;
   height: number;
+  /** Draw only into this rectangle (GL pixels from the bottom left; the split view's halves): the
+   *  camera and viewport stay those of the whole frame. Absent: the whole frame. */
+  scissor?: readonly [number, number, number, number];
 }
 
 export interface FrameStats {
@@ -175,6 +178,23 @@ export class Renderer {
   }
 
   render(frame: Frame): FrameStats {
+    try {
+      return this.renderFrame(frame);
+    } finally {
+      if (frame.scissor) this.gl.disable(this.gl.SCISSOR_TEST);
+    }
+  }
+
+  /** The scissor of a split frame, on for what reaches the frame's target, off for passes into their own. */
+  private clip(frame: Frame, on: boolean): void {
+    if (!frame.scissor) return;
+    const gl = this.gl;
+    if (!on) return gl.disable(gl.SCISSOR_TEST);
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(frame.scissor[0], frame.scissor[1], frame.scissor[2], frame.scissor[3]);
+  }
+
+  private renderFrame(frame: Frame): FrameStats {
     const gl = this.gl;
     const { params, camera, width, height } = frame;
     const lighting = frame.environment?.prepare(params); // before the clear: it draws into its own targets
@@ -187,9 +207,12 @@ export class Renderer {
     if (frame.transparent) gl.clearColor(0, 0, 0, 0);
     else gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.depthMask(true);
+    this.clip(frame, true);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
     const uniforms = frameUniforms(params); // converted once: the study's passes and every mesh program share it
+    this.clip(frame, false);
     const prepared = frame.scene?.prepare(params, frame.time, uniforms);
+    this.clip(frame, true);
     const model = prepared ? prepared.model : frame.model;
     // The study's own scene (the water grid) has no AO maps.
     const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null), noise.volume);

@@ -22,12 +22,16 @@ function createFramebuffer(gl: WebGL2RenderingContext, w: number, h: number, sam
   return { fbo, dispose };
 }
 
-export async function readPixelsToPng(
+/**
+ * Draws a frame of `width` × `height` off-screen (multisampled like the canvas, then resolved) and
+ * reads it back, top row first.
+ */
+export function renderToImageData(
   gl: WebGL2RenderingContext,
   width: number,
   height: number,
   draw: (width: number, height: number) => void,
-): Promise<Blob> {
+): ImageData {
   const maxSize = gl.getParameter(gl.MAX_RENDERBUFFER_SIZE) as number;
   if (width > maxSize || height > maxSize) throw new Error(`screenshot ${width}×${height} exceeds this GPU's limit of ${maxSize} pixels per side`);
   const samples = Math.min(4, gl.getParameter(gl.MAX_SAMPLES) as number);
@@ -51,6 +55,16 @@ export async function readPixelsToPng(
   const image = new ImageData(width, height);
   const row = width * 4;
   for (let y = 0; y < height; y++) image.data.set(pixels.subarray((height - 1 - y) * row, (height - y) * row), y * row);
+  return image;
+}
+
+export async function readPixelsToPng(
+  gl: WebGL2RenderingContext,
+  width: number,
+  height: number,
+  draw: (width: number, height: number) => void,
+): Promise<Blob> {
+  const image = renderToImageData(gl, width, height, draw);
   const canvas = new OffscreenCanvas(width, height);
   canvas.getContext('2d')!.putImageData(image, 0, 0);
   return canvas.convertToBlob({ type: 'image/png' });

@@ -13,8 +13,8 @@ describe('page keys', () => {
   });
 
   it('the derived lists equal the hand-kept lists they replaced', () => {
-    // url.ts RESERVED_KEYS (plus waterRes, which the bench read without listing it).
-    expect([...RESERVED_KEYS].sort()).toEqual(['model', 'cam', 'preset', 'embed', 'controls', 'zoom', 'bg', 'allowOrigin', 'bench', 'w', 'h', 't', 'waterRes'].sort());
+    // url.ts RESERVED_KEYS (plus waterRes, which the bench read without listing it; compare and sweep, the comparisons).
+    expect([...RESERVED_KEYS].sort()).toEqual(['model', 'cam', 'preset', 'embed', 'controls', 'zoom', 'bg', 'allowOrigin', 'bench', 'w', 'h', 't', 'waterRes', 'compare', 'sweep'].sort());
     // session.ts EMBED_ONLY_KEYS.
     expect(EMBED_ONLY_KEYS).toEqual(['embed', 'controls', 'zoom', 'allowOrigin', 'bg']);
     // url.ts writeUrl's owned keys besides the parameter ids.
