@@ -105,7 +105,7 @@ export interface SweepCell {
   /** Column and row on the sheet. */
   column: number;
   row: number;
-  values: Partial<Record<ParamId, ParamValue>>;
+  values: Partial<Params>;
   /** "metallic 0.5 · roughness 0.1" */
   label: string;
   /** The values only, "0.5 · 0.1" (under the tile; the sheet's title names the parameters). */
@@ -121,12 +121,12 @@ export function sweepCells(spec: SweepSpec, columns?: number): SweepCell[] {
   const cells: SweepCell[] = [];
   if (!b) {
     const cols = Math.max(1, Math.min(columns ?? a.values.length, a.values.length));
-    a.values.forEach((v, i) => cells.push({ column: i % cols, row: Math.floor(i / cols), values: { [a.id]: v }, label: `${a.id} ${a.labels[i]}`, short: a.labels[i] }));
+    a.values.forEach((v, i) => cells.push({ column: i % cols, row: Math.floor(i / cols), values: { [a.id]: v } as Partial<Params>, label: `${a.id} ${a.labels[i]}`, short: a.labels[i] }));
     return cells;
   }
   b.values.forEach((vb, row) =>
     a.values.forEach((va, column) =>
-      cells.push({ column, row, values: { [a.id]: va, [b.id]: vb }, label: `${a.id} ${a.labels[column]} · ${b.id} ${b.labels[row]}`, short: `${a.labels[column]} · ${b.labels[row]}` }),
+      cells.push({ column, row, values: { [a.id]: va, [b.id]: vb } as Partial<Params>, label: `${a.id} ${a.labels[column]} · ${b.id} ${b.labels[row]}`, short: `${a.labels[column]} · ${b.labels[row]}` }),
     ),
   );
   return cells;
