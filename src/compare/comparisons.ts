@@ -77,6 +77,9 @@ export class Comparisons {
           linkFor: (values) => this.linkWith(values),
           fileStem: () => `patina-sweep-${this.session.modelSlug()}`,
           onClose: () => void this.sweep(null),
+          onSceneChange: (listener) => this.session.on((e) => {
+            if (e.type === 'model' || e.type === 'camera') listener();
+          }),
         });
       }
       this.setUrlKey('sweep', parsed.spec.text);

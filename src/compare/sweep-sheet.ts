@@ -2,8 +2,8 @@
 // current model and camera (params/compare-spec.ts reads the spec). Tiles are rendered by the
 // app's renderer off-screen (App.renderImage), one per animation frame so the page stays
 // responsive, with a progress bar; once every tile is drawn nothing more is. Each tile is a link
-// to the app with its values; the sheet saves as one PNG. A change of the parameters or of the
-// page size renders the sheet again.
+// to the app with its values; the sheet saves as one PNG. A change of the parameters, the model,
+// the camera or the page size renders the sheet again.
 
 import './compare.css';
 import type { App } from '../app';
@@ -35,6 +35,8 @@ export interface SweepSheetOptions {
   /** File name stem of the saved PNG. */
   fileStem: () => string;
   onClose: () => void;
+  /** Calls back when the model or the camera changes (the tiles show them); returns the unsubscribe. */
+  onSceneChange: (listener: () => void) => () => void;
 }
 
 /** The largest tile scale (of the canvas' size) at which `columns` × `rows` tiles fit. */
@@ -89,7 +91,7 @@ export class SweepSheet {
     this.root.querySelector('.sweep-save')!.addEventListener('click', () => void this.save());
     this.root.querySelector('.sweep-close')!.addEventListener('click', options.onClose);
     stage.appendChild(this.root);
-    this.offs.push(store.subscribe(() => this.queueRestart()));
+    this.offs.push(store.subscribe(() => this.queueRestart()), options.onSceneChange(() => this.queueRestart()));
     if (typeof ResizeObserver !== 'undefined') {
       let first = true;
       const ro = new ResizeObserver(() => {

@@ -4,6 +4,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
 import { PNG } from 'pngjs';
+import { expectRefused } from './spec-errors';
 import { boot, collectErrors, objectDiff, screenshotPng, waitIdle, GOLDEN_TOLERANCE } from './util';
 
 /** Columns [x0, x1) of an image. */
@@ -139,16 +140,12 @@ test('compare= in the link opens the split view; closing drops it from the addre
   await expect(page.locator('.split-view')).toHaveCount(0);
   expect(new URL(page.url()).searchParams.has('compare')).toBe(false);
 
-  for (const [spec, reason] of [
+  await expectRefused(page, 'compare', [
     ['nope:1', 'unknown parameter "nope"'],
     ['roughness:3', 'roughness=3 is out of range (0.02 to 1)'],
     ['shading:toon', 'shading must be one of pbr, phong'],
     ['no-such-preset', 'unknown preset "no-such-preset"'],
-  ]) {
-    const message = await page.evaluate((s) => window.patina.compare(s).then(() => 'resolved', (e: Error) => e.message), spec);
-    expect(message).toContain(reason);
-    await expect(page.locator('#messages .message.error').last()).toContainText(reason);
-  }
+  ]);
   await expect(page.locator('.split-view')).toHaveCount(0);
 });
 

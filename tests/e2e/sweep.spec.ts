@@ -5,6 +5,7 @@ import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
 import { PNG } from 'pngjs';
 import { readFileSync } from 'node:fs';
+import { expectRefused } from './spec-errors';
 import { boot, collectErrors, objectDiff, screenshotPng, waitIdle, GOLDEN_TOLERANCE } from './util';
 
 /** The pixels of tile `i`'s canvas. */
@@ -116,17 +117,13 @@ test('each tile is a link to the app with its values; sweep= in the link opens t
 
 test('bad specs are refused with the reason, in the page too', async ({ page }) => {
   await boot(page, 'controls=0');
-  for (const [spec, reason] of [
+  await expectRefused(page, 'sweep', [
     ['nope:1,2', 'unknown parameter "nope"'],
     ['metallic:0,1.5', 'metallic=1.5 is out of range (0 to 1)'],
     ['octaves:1,2.5', 'octaves=2.5 is out of range'],
     ['roughness', 'needs its values after a colon'],
     ['a:1;b:2;c:3', 'one or two axes, not 3'],
-  ]) {
-    const message = await page.evaluate((s) => window.patina.sweep(s).then(() => 'resolved', (e: Error) => e.message), spec);
-    expect(message).toContain(reason);
-    await expect(page.locator('#messages .message.error').last()).toContainText(reason);
-  }
+  ]);
   await expect(page.locator('.sweep-sheet')).toHaveCount(0);
 });
 
