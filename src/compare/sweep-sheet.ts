@@ -129,14 +129,18 @@ export class SweepSheet {
     };
   }
 
-  /** The free part of the stage: below the toolbar, left of the panel. */
-  private freeArea(): { top: number; right: number; width: number; height: number } {
+  /** The free part of the stage: below the toolbar, left of the panel (above it on a phone). */
+  private freeArea(): { top: number; right: number; bottom: number; width: number; height: number } {
     const view = this.app.canvas.getBoundingClientRect();
     const toolbar = document.getElementById('toolbar');
     const top = toolbar && toolbar.getClientRects().length > 0 ? Math.max(0, toolbar.getBoundingClientRect().bottom - view.top) : 0;
     const right = this.app.insets.right;
+    // On a phone the panel is a sheet along the bottom (it takes no width, view-insets.ts).
+    const panel = document.getElementById('panel');
+    const p = panel && panel.getClientRects().length > 0 ? panel.getBoundingClientRect() : null;
+    const bottom = p && p.width >= view.width * 0.9 ? Math.max(0, view.bottom - p.top) : 0;
     const head = (this.root.querySelector('.sweep-head') as HTMLElement).offsetHeight;
-    return { top, right, width: view.width - right - 2 * PAD, height: view.height - top - head - PAD };
+    return { top, right, bottom, width: view.width - right - 2 * PAD, height: view.height - top - bottom - head - PAD };
   }
 
   /** Lays out the grid for the current page size and starts drawing tiles from the first. */
@@ -147,6 +151,7 @@ export class SweepSheet {
     const free = this.freeArea();
     this.root.style.top = `${free.top}px`;
     this.root.style.right = `${free.right}px`;
+    this.root.style.bottom = `${free.bottom}px`;
     const canvas = this.app.canvas;
     const view = { width: canvas.clientWidth || canvas.width, height: canvas.clientHeight || canvas.height };
     const area = { width: free.width, height: free.height };
