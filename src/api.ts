@@ -41,7 +41,7 @@ export interface PatinaApi {
   sweep(spec: string | null): Promise<SweepResult | null>;
 }
 
-export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>, comparisons: Comparisons): PatinaApi {
+export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>, comparisons: () => Promise<Comparisons>): PatinaApi {
   return {
     ready,
     get: () => store.get(),
@@ -72,7 +72,7 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
       return app.time;
     },
     locateVertex: (primitive, vertex) => app.locateVertex(primitive, vertex),
-    compare: (spec) => comparisons.compare(spec),
-    sweep: (spec) => comparisons.sweep(spec),
+    compare: async (spec) => (await comparisons()).compare(spec),
+    sweep: async (spec) => (await comparisons()).sweep(spec),
   };
 }

@@ -27,7 +27,7 @@ import { EmbedBridge, discoverParentOrigin } from './embed/bridge';
 import { OriginPolicy, eventMessage } from './embed/protocol';
 import { installEmbedOverlay } from './embed/overlay';
 import { startBench } from './bench';
-import { Comparisons } from './compare/comparisons';
+import type { Comparisons } from './compare/comparisons';
 
 declare global {
   interface Window {
@@ -199,15 +199,18 @@ async function boot(): Promise<void> {
       // The first load frames the model (camera home); a camera from the link goes on top.
       if (fromUrl.camera) s.setCamera(fromUrl.camera);
     });
-  const comparisons = new Comparisons(app, store, s, {
-    stage,
-    report: (message) => {
-      messages.clearGroup('compare');
-      if (message) messages.show('error', message, undefined, { group: 'compare' });
-    },
-  });
-  window.patina = createApi(app, store, s, ready, comparisons);
-  void ready.then(() => comparisons.openFromUrl(url.searchParams));
+  // The split view and sweep sheets arrive as a lazy chunk, on the first call or a link that asks for one.
+  let comparisons: Promise<Comparisons> | null = null;
+  const openComparisons = (): Promise<Comparisons> =>
+    (comparisons ??= import('./compare/comparisons').then(({ Comparisons }) => new Comparisons(app, store, s, {
+      stage,
+      report: (message) => {
+        messages.clearGroup('compare');
+        if (message) messages.show('error', message, undefined, { group: 'compare' });
+      },
+    })));
+  window.patina = createApi(app, store, s, ready, openComparisons);
+  if (url.searchParams.has('compare') || url.searchParams.has('sweep')) void ready.then(async () => (await openComparisons()).openFromUrl(url.searchParams));
   if (!page.embed) void ready.then(() => startUrlSync(s));
   if (window.parent !== window) {
     const bridge = new EmbedBridge(s, page.allowOrigins);

@@ -1,12 +1,13 @@
 // The page's comparisons: at most one split view (`?compare=`, patina.compare) or one sweep sheet
-// (`?sweep=`, patina.sweep) at a time. Small and in first paint; the views themselves, and the
-// spec reader, are lazy chunks loaded on first use. The address bar carries the open one's spec,
-// so a copied link reopens it.
+// (`?sweep=`, patina.sweep) at a time. A lazy chunk (main.ts loads it on the first call or for a
+// link that asks for one), as are the views themselves. The address bar carries the open one's
+// spec, so a copied link reopens it.
 
 import type { App } from '../app';
 import type { ParamStore } from '../params/store';
 import type { Params } from '../params/schema';
 import type { Session } from '../session';
+import { parseCompareSpec, parseSweepSpec } from '../params/compare-spec';
 import type { SplitView, SplitViewState } from './split-view';
 import type { SweepResult, SweepSheet } from './sweep-sheet';
 
@@ -42,7 +43,6 @@ export class Comparisons {
         await this.app.nextFrame();
         return null;
       }
-      const { parseCompareSpec } = await import('../params/compare-spec');
       const parsed = parseCompareSpec(String(spec));
       if (!parsed.ok) throw this.fail('compare', parsed.error);
       this.options.report(null);
@@ -65,7 +65,6 @@ export class Comparisons {
         this.closeSheet();
         return null;
       }
-      const { parseSweepSpec } = await import('../params/compare-spec');
       const parsed = parseSweepSpec(String(spec));
       if (!parsed.ok) throw this.fail('sweep', parsed.error);
       this.options.report(null);

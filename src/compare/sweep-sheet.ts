@@ -1,9 +1,9 @@
 // The sweep sheet (a lazy chunk): one or two parameters as a labelled grid of live renders of the
 // current model and camera (params/compare-spec.ts reads the spec). Tiles are rendered by the
-// app's renderer off-screen (App.renderImage), one per animation frame so the page stays
-// responsive, with a progress bar; once every tile is drawn nothing more is. Each tile is a link
-// to the app with its values; the sheet saves as one PNG. A change of the parameters, the model,
-// the camera or the page size renders the sheet again.
+// app's renderer off-screen (App.renderImage), a few per animation frame (one on a slow GPU) so
+// the page stays responsive, with a progress bar; once every tile is drawn nothing more is. Each
+// tile is a link to the app with its values; the sheet saves as one PNG. A change of the
+// parameters, the model, the camera or the page size renders the sheet again.
 
 import './compare.css';
 import type { App } from '../app';
@@ -15,6 +15,8 @@ import { sweepCells, sweepGrid, sweepTitle, type SweepCell, type SweepSpec } fro
 const GAP = 4;
 const LABEL = 16;
 const PAD = 8;
+/** Tiles drawn per animation frame: as many as fit in this many ms (one at least), so the page keeps its frame rate. */
+const FRAME_BUDGET_MS = 8;
 
 export interface SweepTile {
   /** The tile's picture in canvas CSS pixels (from the canvas' top left). */
@@ -206,20 +208,23 @@ export class SweepSheet {
     this.restartQueued = requestAnimationFrame(() => this.start());
   }
 
-  /** Draws one tile, then asks for the next frame unless it was the last. */
+  /** Draws tiles for up to FRAME_BUDGET_MS (at least one), then asks for the next frame unless the sheet is done. */
   private drawTile(): void {
     this.raf = 0;
-    const i = this.next;
-    const cell = this.cells[i];
-    if (!cell) return;
-    const params = { ...this.store.peek(), ...cell.values } as Params;
-    try {
-      const image = this.app.renderImage(params, this.tilePx.width, this.tilePx.height, { insets: false });
-      this.canvases[i].getContext('2d')!.putImageData(image, 0, 0);
-    } catch {
-      // A lost context: the sheet is drawn again when the parameters change; the tile stays blank.
-    }
-    this.next = i + 1;
+    const t0 = performance.now();
+    do {
+      const i = this.next;
+      const cell = this.cells[i];
+      if (!cell) return;
+      const params = { ...this.store.peek(), ...cell.values } as Params;
+      try {
+        const image = this.app.renderImage(params, this.tilePx.width, this.tilePx.height, { insets: false });
+        this.canvases[i].getContext('2d')!.putImageData(image, 0, 0);
+      } catch {
+        // A lost context: the sheet is drawn again when the parameters change; the tile stays blank.
+      }
+      this.next = i + 1;
+    } while (this.next < this.cells.length && performance.now() - t0 < FRAME_BUDGET_MS);
     this.showProgress();
     if (this.next < this.cells.length) this.raf = requestAnimationFrame(() => this.drawTile());
     else {
