@@ -82,8 +82,8 @@ export class SweepSheet {
         <h2 class="sweep-title"></h2>
         <div class="sweep-progress" role="progressbar" aria-label="Tiles drawn" aria-valuemin="0" aria-valuemax="100" aria-valuenow="0"><div class="sweep-progress-bar"></div></div>
         <span class="sweep-progress-text" aria-hidden="true"></span>
-        <button type="button" class="sweep-save">Save sheet as PNG</button>
-        <button type="button" class="sweep-close">Close sweep</button>
+        <button type="button" class="sweep-save" title="Save the sheet, tiles and labels, as one PNG">Save PNG</button>
+        <button type="button" class="sweep-close" aria-label="Close sweep">Close</button>
       </div>
       <div class="sweep-grid"></div>`;
     this.grid = this.root.querySelector('.sweep-grid')!;

@@ -99,7 +99,7 @@ test('each tile is a link to the app with its values; sweep= in the link opens t
   // metallic 1 is the default: the link leaves it out, and the page it opens has it.
   expect(new URL((await page.locator('.sweep-tile').nth(1).getAttribute('href'))!).searchParams.has('metallic')).toBe(false);
 
-  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save sheet as PNG' }).click()]);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Save PNG' }).click()]);
   expect(download.suggestedFilename()).toBe('patina-sweep-teapot.png');
   const sheet = PNG.sync.read(readFileSync((await download.path())!));
   const tile = await tilePng(page, 0);
