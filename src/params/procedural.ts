@@ -268,8 +268,21 @@ const TEACHING = [
       { value: 'mask-metallic', label: 'Final mask: metallic noise' },
       { value: 'mask-bump', label: 'Final mask: bump' },
       { value: 'mask-relief', label: 'Final mask: relief colour' },
+      { value: 'brdf-d', label: 'BRDF: D, microfacet distribution' },
+      { value: 'brdf-g', label: 'BRDF: G, shadowing-masking' },
+      { value: 'brdf-f', label: 'BRDF: F, Fresnel' },
+      { value: 'brdf-kd', label: 'BRDF: k_d, diffuse share' },
+      { value: 'diffuse', label: 'Light: diffuse (all lights)' },
+      { value: 'specular', label: 'Light: specular (all lights)' },
+      { value: 'light-contribution', label: "Light: one light's contribution" },
+      { value: 'octaves', label: 'Octaves kept by band-limiting' },
+      { value: 'height-contour', label: 'Height with the threshold contour' },
     ],
-    doc: 'Shows one stage of the pipeline instead of the lit image: the raw noise, the bump height, the perturbed normal, a material channel after the layers, the per-vertex ambient occlusion (1 white: open, 0 black: enclosed within half the model radius; computed on the GPU and refined over a few frames), the curvature R·H (0.5 grey flat, brighter convex, darker concave), each placement mask as computed (0 black … 1 white, no tone mapping), or the final mask of one layer after break-up.',
+    doc: 'Shows one stage of the pipeline instead of the lit image: the raw noise, the bump height, the perturbed normal, a material channel after the layers, the per-vertex ambient occlusion (1 white: open, 0 black: enclosed within half the model radius; computed on the GPU and refined over a few frames), the curvature R·H (0.5 grey flat, brighter convex, darker concave), each placement mask as computed (0 black … 1 white, no tone mapping), or the final mask of one layer after break-up; the Cook-Torrance terms of one light (D over its peak, G, F, k_d, 0 black … 1 white), the diffuse or specular light of all lights or one light\'s whole contribution (tone-mapped like the final image), the octaves band-limiting keeps (their summed weights over the octave count), or the height with its threshold contour in red.',
+  },
+  {
+    id: 'debugLight', group: 'Pipeline stage', label: 'Light shown', type: 'number', default: 1, min: 1, max: 4, step: 1, integer: true, uniform: 'u_debugLight',
+    doc: 'Which light the BRDF views (D, G, F, k_d) and the one-light contribution view show.',
   },
 ] as const satisfies readonly ParamDef[];
 

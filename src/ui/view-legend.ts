@@ -26,11 +26,20 @@ const SCALARS: Readonly<Record<string, { scale: [string, string]; meaning: strin
   'mask-cavity': { scale: ['0', '1 grime'], meaning: 'concave edges, hollows and occlusion, after break-up' },
   'mask-up': { scale: ['0', '1 dust'], meaning: 'facing the up direction, times the occlusion, after break-up' },
   'mask-height': { scale: ['0', '1'], meaning: 'a band from the bottom (or top), after break-up' },
+  'brdf-d': { scale: ['0', '1 peak'], meaning: 'GGX D(n·h) of the light shown, over its peak 1/(πα²): white at the highlight' },
+  'brdf-g': { scale: ['0 shadowed', '1'], meaning: 'Smith G(n·v, n·l) of the light shown' },
+  'brdf-kd': { scale: ['0', '1'], meaning: 'k_d = (1 − F)(1 − metallic) of the light shown: the share left for diffuse, 0 on a metal' },
+  octaves: { scale: ['0', 'all octaves'], meaning: 'the octaves band-limiting keeps: Σ weights ÷ the octave count' },
 };
 
 const COLOURS: Readonly<Record<string, string>> = {
   normal: 'the shading normal: red +x, green +y, blue +z (N · 0.5 + 0.5)',
   albedo: 'the albedo after the layers, unlit',
+  'brdf-f': 'Fresnel F = F0 + (1 − F0)(1 − v·h)⁵ of the light shown, 0 black … 1 white per channel',
+  diffuse: 'k_d·c/π·(n·l)·radiance summed over the lights, tone-mapped like the final image',
+  specular: 'D·G·F/(4 n·v n·l)·(n·l)·radiance summed over the lights, tone-mapped like the final image',
+  'light-contribution': "the light shown's diffuse + specular, tone-mapped like the final image",
+  'height-contour': 'the bump height (grey −0.25 … 0.25) with the threshold contour f = threshold in red',
 };
 
 /** The legend for `view` (the option value), using the option's label as its title; null for the lit image. */

@@ -37,6 +37,7 @@ precision highp float;
 #include "material/debug-views.glsl"
 #include "masks/placement.glsl"
 #include "masks/mask-views.glsl"
+#include "lighting/light-views.glsl"
 #endif
 
 in vec3 v_worldPosition;
@@ -158,6 +159,7 @@ uniform float u_sunIntensity, u_limbDarkening;
 uniform vec3 u_marbleColorA, u_marbleColorB;
 uniform float u_marbleSharpness;
 uniform vec3 u_waterColor;
+uniform int u_debugLight; // 1-based: the light the BRDF views show (schema debugLight)
 // Placement masks (schema group Placement) and the model's lowest and highest y.
 uniform float u_maskEdgeWidth, u_maskCurvature, u_maskBreakup, u_maskLevel, u_maskContrast, u_maskHeightRange;
 uniform vec3 u_maskUp;
@@ -384,6 +386,15 @@ void main() {
   // The bake keeps the final material, whatever view the page shows.
 #elif defined(PLACEMENT_VIEW)
   fragColor = vec4(vec3(maskViewValue(placed, masks, placementCurvature(), u_maskCurvature)), 1.0);
+  return;
+#elif defined(LIGHT_VIEW)
+  fragColor = vec4(lightViewColor(s, u_lightOn, u_lightPosition, u_lightColor, u_lightIntensity, u_debugLight - 1, u_exposure), 1.0);
+  return;
+#elif DEBUG_VIEW == DEBUG_VIEW_OCTAVES
+  fragColor = vec4(octavesKeptColor(np, footprint), 1.0);
+  return;
+#elif DEBUG_VIEW == DEBUG_VIEW_HEIGHT_CONTOUR
+  fragColor = vec4(heightContourColor(heightSource.x, threshold, height), 1.0);
   return;
 #elif DEBUG_VIEW != DEBUG_VIEW_FINAL
   fragColor = vec4(debugViewColor(field, height, s, relief, vertexAoVarying()), 1.0);
