@@ -8,6 +8,7 @@ import type { CheckedPartial } from './params/validate';
 import type { CameraPose } from './params/camera-pose';
 import type { BundledModel, Session } from './session';
 import { filesFromFileList, type InputFile } from './gltf/load';
+import type { Inspection } from './inspect/inspection';
 
 export type { BundledModel } from './session';
 
@@ -34,6 +35,8 @@ export interface PatinaApi {
   time(seconds?: number): number;
   /** Where a vertex of a triangle primitive is drawn now (canvas CSS px) and its posed and rest positions; null if there is no such vertex. */
   locateVertex(primitive: number, vertex: number): ReturnType<App['locateVertex']>;
+  /** The pixel inspector: every value the shader computes at canvas CSS pixel (x, y), read back from the GPU, with the CPU mirror's beside it (README, "Pixel inspector"). */
+  inspect(x: number, y: number): Promise<Inspection>;
 }
 
 export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>): PatinaApi {
@@ -67,5 +70,9 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
       return app.time;
     },
     locateVertex: (primitive, vertex) => app.locateVertex(primitive, vertex),
+    async inspect(x, y) {
+      const { inspectAt } = await import('./inspect/inspect');
+      return inspectAt(app, store.get(), x, y);
+    },
   };
 }

@@ -19,6 +19,7 @@ import { num, type Params } from './params/schema';
 import { ModelError, type Asset } from './gltf/asset';
 import { loadModel, type ModelFiles, type ModelSource } from './gltf/load';
 import { readPixelsToPng } from './render/screenshot';
+import type { InspectPixels } from './inspect/read-back';
 import { mat4 } from 'gl-matrix';
 import { ModelMaskData } from './render/model-mask-data';
 import type { MeshMaskStatus } from './render/mesh-masks';
@@ -568,6 +569,22 @@ export class App {
       this.busy--;
       this.requestRender(); // the bake used the GL state
     }
+  }
+
+  /**
+   * The pixel inspector's float read-back around canvas CSS pixel (x, y): the frame drawn again
+   * with INSPECT into a 3×3 block (src/inspect/read-back.ts, a lazy chunk); null while the
+   * context is lost or there is nothing drawn. `top` is the device pixel's row from the top.
+   */
+  async inspectPixels(x: number, y: number): Promise<{ read: InspectPixels; top: number } | null> {
+    await this.settleMaskData();
+    if (this.lost || !this.gpuModel) return null;
+    const { readInspectPixels } = await import('./inspect/read-back');
+    const { width, height } = this.canvas;
+    const px = Math.floor((x * width) / (this.canvas.clientWidth || width));
+    const top = Math.floor((y * height) / (this.canvas.clientHeight || height));
+    const read = readInspectPixels(this.gl, this.renderer, this.frameDescription(width, height), px, height - 1 - top);
+    return { read, top };
   }
 
   info(): AppInfo {

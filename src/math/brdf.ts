@@ -119,6 +119,48 @@ export function cookTorrance(
   return out;
 }
 
+// --- brdf/terms.glsl -----------------------------------------------------------------------
+
+/** cookTorranceTerms: the terms of one light, kept apart (diffuse + specular = cookTorrance). */
+export interface BrdfTerms {
+  NdotL: number;
+  NdotV: number;
+  NdotH: number;
+  VdotH: number;
+  D: number;
+  G: number;
+  F: RGB;
+  kd: RGB;
+  /** kd·albedo/π·NdotL, 0 where NdotL ≤ 0 */
+  diffuse: RGB;
+  /** D·G·F/(4·NdotV·NdotL + EPSILON)·NdotL, 0 where NdotL ≤ 0 */
+  specular: RGB;
+}
+
+export function cookTorranceTerms(
+  N: ReadonlyVec3,
+  V: ReadonlyVec3,
+  L: ReadonlyVec3,
+  albedo: ReadonlyVec3,
+  metallic: number,
+  roughness: number,
+): BrdfTerms {
+  const H = normalize([V[0] + L[0], V[1] + L[1], V[2] + L[2]]);
+  const NdotL = Math.max(dot(N, L), 0);
+  const NdotV = Math.max(dot(N, V), 0);
+  const NdotH = Math.max(dot(N, H), 0);
+  const VdotH = Math.max(dot(V, H), 0);
+  const D = distributionGGX(NdotH, roughness);
+  const G = geometrySmith(NdotV, NdotL, roughness);
+  const F = fresnelSchlick(VdotH, f0Metallic(albedo, metallic));
+  const kd: RGB = [(1 - F[0]) * (1 - metallic), (1 - F[1]) * (1 - metallic), (1 - F[2]) * (1 - metallic)];
+  const lit = NdotL > 0 ? 1 : 0;
+  const specDenom = 4 * NdotV * NdotL + EPSILON;
+  const diffuse = kd.map((k, i) => (lit * k * albedo[i] * NdotL) / PI) as RGB;
+  const specular = F.map((f) => (lit * D * G * f * NdotL) / specDenom) as RGB;
+  return { NdotL, NdotV, NdotH, VdotH, D, G, F, kd, diffuse, specular };
+}
+
 // --- brdf/blinn-phong.glsl ----------------------------------------------------------------
 
 /**

@@ -72,6 +72,19 @@ export interface FrameStats {
   shaderError: string | null;
 }
 
+/**
+ * A read-back pass over the frame's mesh (the pixel inspector, src/inspect/): the same variants
+ * with extra defines, drawn into a small target whose origin is the frame's pixel `origin` (the
+ * viewport is shifted, so the fragments are the frame's own, derivatives included). Only the
+ * opaque triangles are drawn: no background, floor, point and line sets or blended primitives.
+ */
+export interface MeshPass {
+  defines: Defines;
+  origin: readonly [x: number, y: number];
+  /** Sets the pass's own uniforms on each program it draws with. */
+  uniforms?: (gl: WebGL2RenderingContext, program: Program) => void;
+}
+
 export interface RendererOptions {
   /** Defines added to every mesh variant (the benchmark's presets). */
   extraDefines?: Defines;
@@ -101,6 +114,7 @@ interface FrameInputs {
   /** Programs whose frame-wide uniforms are already set this frame. */
   uploaded: Set<Program>;
   shaderError: string | null;
+  pass: MeshPass | null;
 }
 
 export class Renderer {
@@ -153,8 +167,9 @@ export class Renderer {
     uniforms: readonly FrameUniform[] = frameUniforms(params),
     vertexAo: ModelVertexAo | null = null,
     noiseVolume: NoiseVolume | null = null,
+    pass: MeshPass | null = null,
   ): FrameInputs {
-    const defines = { ...paramDefines(params), ...this.options.extraDefines };
+    const defines = { ...paramDefines(params), ...this.options.extraDefines, ...pass?.defines };
     // No maps (none, not built, or failed): the constant ambient term.
     if (!environment) defines.ENVIRONMENT = ENUM_CONSTANTS.ENVIRONMENT_NONE;
     // No volume (exact asked for, or its bake failed): the computed noise.
@@ -164,7 +179,7 @@ export class Renderer {
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
     const heightRange = model?.heightRange ?? [-1, 1];
     if (!shadingReadsVertexAo(params)) vertexAo = null;
-    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, noiseVolume, motion: model?.motion ?? null, uploaded: new Set(), shaderError: null };
+    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, noiseVolume, motion: model?.motion ?? null, uploaded: new Set(), shaderError: null, pass };
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
@@ -174,7 +189,7 @@ export class Renderer {
     for (const prim of model.primitives) this.programFor(prim, inputs);
   }
 
-  render(frame: Frame): FrameStats {
+  render(frame: Frame, pass: MeshPass | null = null): FrameStats {
     const gl = this.gl;
     const { params, camera, width, height } = frame;
     const lighting = frame.environment?.prepare(params); // before the clear: it draws into its own targets
@@ -182,9 +197,9 @@ export class Renderer {
     const floorError = floor?.prepare(frame.model!) ?? null; // bakes into its own targets too
     const environment = lighting?.ready ? frame.environment : null;
     const noise = this.prepareNoiseVolume(frame.noiseVolume ?? null, params, frame.model);
-    gl.viewport(0, 0, width, height);
+    gl.viewport(pass ? -pass.origin[0] : 0, pass ? -pass.origin[1] : 0, width, height);
     const bg = hexToSrgb(str(params, 'background'));
-    if (frame.transparent) gl.clearColor(0, 0, 0, 0);
+    if (frame.transparent || pass) gl.clearColor(0, 0, 0, 0);
     else gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.depthMask(true);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
@@ -192,7 +207,7 @@ export class Renderer {
     const prepared = frame.scene?.prepare(params, frame.time, uniforms);
     const model = prepared ? prepared.model : frame.model;
     // The study's own scene (the water grid) has no AO maps.
-    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null), noise.volume);
+    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null), noise.volume, pass);
     inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? floorError?.message ?? noise.error?.message ?? null;
     noise.volume?.bind();
     const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
@@ -203,7 +218,7 @@ export class Renderer {
     mat4.multiply(this.viewProjection, this.projection, this.view);
     camera.eye(this.eye);
     mat3.normalFromMat4(this.normalMatrix, this.model);
-    if (environment && params.backgroundMode === 'environment' && !frame.transparent) {
+    if (environment && params.backgroundMode === 'environment' && !frame.transparent && !pass) {
       const error = environment.drawBackground(params, this.viewProjection, this.eye, [0, 0, width, height]);
       if (error) inputs.shaderError = error.message;
     }
@@ -225,6 +240,11 @@ export class Renderer {
 
     gl.disable(gl.BLEND);
     for (const prim of opaque) this.draw(prim, inputs, stats);
+    if (pass) {
+      gl.bindVertexArray(null);
+      stats.shaderError = inputs.shaderError;
+      return stats;
+    }
     gl.frontFace(gl.CCW); // a mirrored draw may have turned it
     this.drawLines(model, inputs, stats, height, false);
     // The floor after the opaque model (depth-tested against it) and before glass, which it shows through.
@@ -329,6 +349,7 @@ export class Renderer {
     bindNoiseVolumeUnit(gl, program);
     inputs.noiseVolume?.uploadOffsets(program, num(inputs.params, 'noiseSeed'));
     uploadFrameUniforms(gl, program, inputs.uniforms);
+    inputs.pass?.uniforms?.(gl, program);
   }
 
   private draw(prim: GpuPrimitive, inputs: FrameInputs, stats: FrameStats): void {

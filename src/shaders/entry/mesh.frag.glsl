@@ -172,6 +172,14 @@ layout(location = 1) out vec4 bakeOrm;        // occlusion, roughness, metallic 
 layout(location = 2) out vec4 bakeEmissive;   // linear emission (a float target)
 layout(location = 3) out vec4 bakeNormal;     // world-space shading normal; w = 1: texel covered
 vec4 fragColor; // the lit paths below still assign it; nothing reads it
+#elif defined(INSPECT)
+// The pixel inspector's read-back pass (inspect/inspect-pass.glsl): four float targets per page.
+layout(location = 0) out vec4 inspectTarget0;
+layout(location = 1) out vec4 inspectTarget1;
+layout(location = 2) out vec4 inspectTarget2;
+layout(location = 3) out vec4 inspectTarget3;
+uniform int u_inspectPage;
+vec4 fragColor; // what the lit pass would write, read back as one of the slots
 #else
 out vec4 fragColor;
 #endif
@@ -193,6 +201,7 @@ void bakeTargets(SurfacePoint s, vec3 emission, float alpha) {
   bakeNormal = vec4(s.N, 1.0);
 }
 #endif
+#include "inspect/inspect-pass.glsl"
 
 // ---- The varyings and uniforms, gathered for the chunks ----------------------------------
 
@@ -327,7 +336,7 @@ NatureStudy natureStudy() {
 }
 #endif
 
-void main() {
+void shadeFragment() {
 #ifdef UNLIT_FLAT
   fragColor = vec4(0.8, 0.8, 0.8, 1.0);
   return;
@@ -344,6 +353,7 @@ void main() {
 #endif
   vec3 V = normalize(u_cameraPosition - v_worldPosition);
   SurfacePoint s = materialSurface(v_worldPosition, shadingNormal(uv0, uv1), V, baseColor, factors, texels, overrideMaterial());
+  INSPECT_SURFACE(s);
 
 #ifdef PROCEDURAL
   // ---- Procedural imperfections: one noise field, every layer (thesis chapter 3) ----------
@@ -360,17 +370,21 @@ void main() {
   np.marbleDistortion = u_marbleDistortion;
   np.seed = u_noiseSeed; // a lattice shift inside the hash (noise/field.glsl), not an offset of p
   NoiseField field = sampleNoiseField(p, np, footprint, u_noiseVolume, u_noiseTileOffsets);
+  INSPECT_FIELD(p, footprint, np, field);
 
   PlacementMasks placed = placement(field);
   LayerMasks masks = layerMasks(placed);
+  INSPECT_LAYERS(field, materialLayers(), masks);
   applyMaterialLayers(s, field, materialLayers(), masks);
   float threshold = bumpThreshold(u_bumpThreshold);
   vec4 heightSource = fieldFractal(field, BUMP_FRACTAL);
   vec4 height = bumpHeight(heightSource, threshold);
+  INSPECT_HEIGHT(heightSource, height, threshold);
 #ifdef BUMP_LAYER
   s.N = normalize(mix(s.N, bumpedNormal(s.N, v_worldPosition, p, height, np, footprint, threshold, u_bumpStrength, u_noiseVolume, u_noiseTileOffsets), masks.bump));
 #endif
   float relief = applyRelief(s, heightSource.x, threshold, reliefLayer(), masks.relief);
+  INSPECT_RELIEF(relief);
 
   // ---- Nature studies (thesis chapter 1) and pipeline-stage views --------------------------
 #if (STUDY == STUDY_CLOUDS || STUDY == STUDY_SUN) && defined(BAKE)
@@ -420,7 +434,18 @@ void main() {
 #ifdef PROCEDURAL
   color += studyReflection(s, natureStudy());
 #endif
-  color = toneMap(color, u_exposure);
   float alpha = gltfAlpha(baseColor.a);
+  INSPECT_SHADED(s, ambient, color, alpha);
+  color = toneMap(color, u_exposure);
   fragColor = vec4(linearToSrgb(color) * alpha, alpha); // premultiplied for the canvas
+}
+
+void main() {
+#ifdef INSPECT
+  inspectBegin();
+#endif
+  shadeFragment();
+#ifdef INSPECT
+  inspectEnd();
+#endif
 }
