@@ -158,6 +158,9 @@ async function boot(): Promise<void> {
       PARAMS,
     );
     new ViewLegend(store, document.getElementById('view-legend')!, PARAMS);
+    const inspectButton = document.getElementById('inspect-toggle') as HTMLButtonElement;
+    // The pixel inspector is a lazy chunk: loaded the first time the button is pressed.
+    inspectButton.addEventListener('click', () => void import('./ui/inspector/inspector-ui').then((m) => m.toggleInspector(app, store, stage, canvas, inspectButton)));
     new Timeline(app, store, s, {
       root: document.getElementById('timeline')!,
       play: document.getElementById('timeline-play') as HTMLButtonElement,

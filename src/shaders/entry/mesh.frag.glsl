@@ -26,6 +26,7 @@ precision highp float;
 #include "material/normal.glsl"
 #include "material/gltf-material.glsl"
 #include "lighting/point-lights.glsl"
+#include "brdf/terms.glsl" // the inspector's and the light views' terms (included here: outside any variant's #if)
 #if ENVIRONMENT != ENVIRONMENT_NONE
 #include "lighting/ibl.glsl"
 #endif

@@ -1,0 +1,152 @@
+// The pixel inspector (src/inspect/): patina.inspect(x, y) reads every value the shader computes
+// at a pixel back from the GPU (an INSPECT variant of the same shader) and recomputes it on the
+// CPU. Its colour is the pixel on screen, its height is its own fractal clamped by the threshold,
+// and the two sides agree; the card is reachable and usable by keyboard and passes axe.
+import { expect, test, type Page } from '@playwright/test';
+import AxeBuilder from '@axe-core/playwright';
+import { PNG } from 'pngjs';
+import { boot, waitIdle } from './util';
+import type { Inspection } from '../../src/inspect/inspection';
+
+const SPHERE = 'model=sphere&controls=0';
+const LOOK = 'bumpOn=1&bumpThresholdOn=1&bumpThreshold=0.05&dirtOn=1&roughnessNoiseOn=1';
+/** Object pixels of the 320×240 sphere, off the highlight and on it, and one background pixel. */
+const OBJECT_PIXELS: readonly [number, number][] = [[160, 120], [138, 102], [183, 141], [150, 133], [171, 95], [128, 128]];
+const BACKGROUND_PIXEL: readonly [number, number] = [6, 6];
+
+const inspect = (page: Page, x: number, y: number): Promise<Inspection> => page.evaluate(([x, y]) => window.patina.inspect(x, y), [x, y]);
+
+async function screenPixel(page: Page, x: number, y: number): Promise<number[]> {
+  const png = PNG.sync.read(await page.screenshot());
+  const i = (y * png.width + x) * 4;
+  return [png.data[i], png.data[i + 1], png.data[i + 2]];
+}
+
+const close = (a: readonly number[], b: readonly number[], tolerance: number): boolean => a.length === b.length && a.every((v, i) => Math.abs(v - b[i]) <= tolerance);
+
+test('inspect(x, y).color.srgb is the pixel on screen within 2/255, and null on the background', async ({ page }) => {
+  await boot(page, `${SPHERE}&${LOOK}`);
+  await waitIdle(page);
+  const png = PNG.sync.read(await page.screenshot());
+  for (const [x, y] of OBJECT_PIXELS) {
+    const r = await inspect(page, x, y);
+    const i = (y * png.width + x) * 4;
+    const screen = [png.data[i], png.data[i + 1], png.data[i + 2]];
+    expect(r.covered, `${x},${y}`).toBe(true);
+    expect(close(r.color.srgb!, screen, 2), `${x},${y}: inspector ${r.color.srgb!.map((v) => v.toFixed(1))} vs screen ${screen}`).toBe(true);
+  }
+  const bg = await inspect(page, ...BACKGROUND_PIXEL);
+  expect(bg.covered).toBe(false);
+  expect(bg.color.srgb).toBeNull();
+  // The inspected pixel is the one asked for: a neighbour of a different colour does not pass.
+  expect(await screenPixel(page, ...BACKGROUND_PIXEL)).toEqual([13, 13, 13]);
+});
+
+test('the height is min(threshold, f) of its own fractal, and the octaves sum to the fBm', async ({ page }) => {
+  await boot(page, `${SPHERE}&bumpOn=1&bumpThresholdOn=1&bumpThreshold=0&bumpFractal=fbm&environment=none`);
+  await waitIdle(page);
+  const clampedSeen = new Set<boolean>();
+  for (const [x, y] of OBJECT_PIXELS) {
+    const r = await inspect(page, x, y);
+    expect(r.threshold).toBe(0);
+    expect(r.height!).toBeCloseTo(Math.min(r.threshold!, r.fractal!), 6);
+    expect(r.clamped).toBe(r.fractal! >= r.threshold!);
+    clampedSeen.add(r.clamped!);
+    expect(r.fractal!).toBeCloseTo(r.noise!.fbm, 6); // bumpFractal = fbm
+    const sum = r.noise!.octaves.reduce((s, o) => s + o.amplitude * o.weight * o.value, 0);
+    expect(sum).toBeCloseTo(r.noise!.fbm, 5);
+    const turbulence = r.noise!.octaves.reduce((s, o) => s + o.amplitude * o.weight * Math.abs(o.value), 0);
+    expect(turbulence).toBeCloseTo(r.noise!.turbulence, 5);
+  }
+  expect([...clampedSeen].sort()).toEqual([false, true]); // the pixels cover both sides of the threshold
+});
+
+test('the GPU read-back and the CPU mirror agree', async ({ page }) => {
+  await boot(page, `${SPHERE}&${LOOK}&albedoNoiseOn=1&metallicNoiseOn=1&environment=none&noiseSeed=3`);
+  await waitIdle(page);
+  for (const [x, y] of OBJECT_PIXELS) {
+    const r = await inspect(page, x, y);
+    const cpu = r.cpu!;
+    const where = `${x},${y}`;
+    expect(cpu.fromGpu, where).toEqual([]);
+    r.noise!.octaves.forEach((o, i) => expect(Math.abs(o.value - cpu.noise!.octaves[i].value), `${where} octave ${i}`).toBeLessThan(2e-4));
+    for (const k of ['fbm', 'turbulence', 'marble'] as const) expect(Math.abs(r.noise![k] - cpu.noise![k]), `${where} ${k}`).toBeLessThan(2e-4);
+    expect(Math.abs(r.height! - cpu.height!), where).toBeLessThan(2e-4);
+    expect(r.clamped, where).toBe(cpu.clamped);
+    expect(close(r.normal!.bumped, cpu.normal.bumped, 2e-3), `${where} bumped normal ${r.normal!.bumped} vs ${cpu.normal.bumped}`).toBe(true);
+    expect(close(r.material!.albedo, cpu.material.albedo, 1e-3), `${where} albedo`).toBe(true);
+    expect(Math.abs(r.material!.roughness - cpu.material.roughness), `${where} roughness`).toBeLessThan(1e-3);
+    expect(Math.abs(r.material!.metallic - cpu.material.metallic), `${where} metallic`).toBeLessThan(1e-3);
+    r.lights.forEach((l, i) => {
+      const c = cpu.lights[i];
+      expect(Math.abs(l.NdotL - c.NdotL), `${where} light ${l.light} N·L`).toBeLessThan(2e-3);
+      expect(Math.abs(l.D - c.D), `${where} light ${l.light} D`).toBeLessThan(2e-3 * Math.max(1, c.D));
+      expect(Math.abs(l.G - c.G), `${where} light ${l.light} G`).toBeLessThan(2e-3);
+      expect(close(l.F, c.F, 1e-3) && close(l.kd, c.kd, 1e-3), `${where} light ${l.light} F, k_d`).toBe(true);
+      expect(close(l.contribution, c.contribution, 5e-3), `${where} light ${l.light} contribution`).toBe(true);
+    });
+    expect(close(r.color.srgb!, cpu.color.srgb, 1.5), `${where} sRGB ${r.color.srgb} vs CPU ${cpu.color.srgb}`).toBe(true);
+  }
+});
+
+test("the bump magnifier: the 3×3 heights around the pixel and the thesis' normal near the analytic one", async ({ page }) => {
+  await boot(page, `${SPHERE}&bumpOn=1&bumpThresholdOn=0&bumpStrength=0.3&environment=none`);
+  await waitIdle(page);
+  const r = await inspect(page, 150, 125);
+  const b = r.bump!;
+  expect(b.heights.length).toBe(3);
+  expect(b.heights[1][1]).toBeCloseTo(r.height!, 6);
+  expect(new Set(b.heights.flat()).size).toBeGreaterThan(1); // the neighbours are other pixels
+  expect(Math.hypot(...b.thesisNormal)).toBeCloseTo(1, 5);
+  const crossed = [b.v1[1] * b.v2[2] - b.v1[2] * b.v2[1], b.v1[2] * b.v2[0] - b.v1[0] * b.v2[2], b.v1[0] * b.v2[1] - b.v1[1] * b.v2[0]];
+  expect(close(crossed, b.cross, 1e-9)).toBe(true);
+  expect(b.angle).toBeGreaterThan(0);
+  expect(b.angle).toBeLessThan(8); // two estimates of one normal: finite differences vs the exact gradient
+});
+
+test('the inspector card: toolbar button, crosshair moved with the arrows, Enter, Escape; axe finds nothing serious', async ({ page }) => {
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await boot(page, 'model=sphere&bumpOn=1');
+  await waitIdle(page);
+  await page.locator('#inspect-toggle').focus();
+  await page.keyboard.press('Enter');
+  const crosshair = page.locator('.inspector-crosshair');
+  await expect(crosshair).toBeFocused();
+  await expect(page.locator('#inspect-toggle')).toHaveAttribute('aria-pressed', 'true');
+  const before = await crosshair.getAttribute('aria-label');
+  for (let i = 0; i < 3; i++) await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('Shift+ArrowDown');
+  const [x0, y0] = /at (\d+), (\d+)/.exec(before!)!.slice(1).map(Number);
+  await expect(crosshair).toHaveAttribute('aria-label', new RegExp(`at ${x0 + 3}, ${y0 + 10}:`));
+  await page.keyboard.press('Enter');
+  const card = page.locator('.inspector-card');
+  await expect(card.locator('h2')).toHaveText(`Pixel ${x0 + 3}, ${y0 + 10}`);
+  await expect(card.locator('caption').filter({ hasText: 'Octaves' })).toBeVisible();
+  await expect(card.locator('caption').filter({ hasText: 'Lights' })).toBeVisible();
+  const results = await new AxeBuilder({ page }).include('.inspector-card').include('.inspector-crosshair').analyze();
+  const serious = results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => `${v.id}: ${v.help}`);
+  expect(serious).toEqual([]);
+  await card.locator('button', { hasText: 'Close' }).focus();
+  await page.keyboard.press('Escape');
+  await expect(card).toBeHidden();
+  await expect(crosshair).toBeFocused();
+  await page.locator('#inspect-toggle').click();
+  await expect(crosshair).toHaveCount(0);
+});
+
+test('a click on the canvas inspects that pixel (a drag orbits instead)', async ({ page }) => {
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await boot(page, 'model=sphere');
+  await waitIdle(page);
+  await page.locator('#inspect-toggle').click();
+  const box = (await page.locator('#view').boundingBox())!;
+  await page.mouse.click(box.x + 300, box.y + 380);
+  await expect(page.locator('.inspector-card h2')).toHaveText('Pixel 300, 380');
+  const yaw = await page.evaluate(() => window.patina.camera().yaw);
+  await page.mouse.move(box.x + 320, box.y + 300);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 380, box.y + 300, { steps: 5 });
+  await page.mouse.up();
+  expect(await page.evaluate(() => window.patina.camera().yaw)).not.toBe(yaw);
+  await expect(page.locator('.inspector-card h2')).toHaveText('Pixel 300, 380'); // the drag inspected nothing
+});
