@@ -445,3 +445,23 @@ describe('sRGB transfer (IEC 61966-2-1)', () => {
     expect(Math.abs(srgbToLinear(0.04045) - srgbToLinear(0.04045 + 1e-9))).toBeLessThan(1e-6);
   });
 });
+
+describe('cookTorranceTerms (brdf/terms.glsl)', () => {
+  it('diffuse + specular is cookTorrance; k_d = (1 − F)(1 − metallic); D and G are the named functions', async () => {
+    const { cookTorranceTerms, cookTorrance, distributionGGX, geometrySmith } = await import('../../../src/math/brdf');
+    const N: [number, number, number] = [0, 0, 1];
+    const V: [number, number, number] = [0.3, 0, Math.sqrt(1 - 0.09)];
+    for (const L of [[0, 0.6, 0.8], [-0.6, 0, 0.8], [0.8, 0, -0.6]] as [number, number, number][]) {
+      for (const metallic of [0, 0.5, 1]) {
+        const t = cookTorranceTerms(N, V, L, [0.7, 0.5, 0.3], metallic, 0.4);
+        const ct = cookTorrance(N, V, L, [0.7, 0.5, 0.3], metallic, 0.4);
+        for (let i = 0; i < 3; i++) {
+          expect(t.diffuse[i] + t.specular[i]).toBeCloseTo(ct[i], 12);
+          expect(t.kd[i]).toBeCloseTo((1 - t.F[i]) * (1 - metallic), 12);
+        }
+        expect(t.D).toBeCloseTo(distributionGGX(t.NdotH, 0.4), 12);
+        expect(t.G).toBeCloseTo(geometrySmith(t.NdotV, t.NdotL, 0.4), 12);
+      }
+    }
+  });
+});

@@ -22,4 +22,11 @@ describe('legendFor', () => {
     expect(legendFor(DEBUG_VIEW, 'normal')!.scale).toBeNull();
     expect(legendFor(DEBUG_VIEW, 'albedo')!.scale).toBeNull();
   });
+
+  it('the BRDF and bump views: grey terms get their 0–1 scale, radiance and F views read as colours', () => {
+    for (const v of ['brdf-d', 'brdf-g', 'brdf-kd', 'octaves']) expect(legendFor(DEBUG_VIEW, v)!.scale, v).not.toBeNull();
+    expect(legendFor(DEBUG_VIEW, 'brdf-d')!.scale).toEqual(['0', '1 peak']);
+    for (const v of ['brdf-f', 'diffuse', 'specular', 'light-contribution', 'height-contour']) expect(legendFor(DEBUG_VIEW, v)!.scale, v).toBeNull();
+    expect(legendFor(DEBUG_VIEW, 'height-contour')!.meaning).toMatch(/threshold/);
+  });
 });
