@@ -50,7 +50,7 @@ export interface Inspection {
   lights: InspectLight[];
   ambient: Vec3 | null;
   environment: string;
-  color: { linear: Vec3 | null; exposure: number; toneMapped: Vec3 | null; srgb: Vec3 | null };
+  color: { linear: Vec3 | null; exposure: number; exposed: Vec3 | null; toneMapped: Vec3 | null; srgb: Vec3 | null };
   bump: BumpMagnifier | null;
   cpu: MirrorResult | null;
   gpu: { ms: number; pages: number };
@@ -76,7 +76,7 @@ export function buildInspection(read: InspectPixels, params: Readonly<Params>, c
     return {
       ...base, position: null, world: null, footprint: null, noise: null, fractal: null, height: null, threshold: null, clamped: null,
       normal: null, layers: null, material: null, lights: [], ambient: null, bump: null, cpu: null,
-      color: { linear: null, exposure: params.exposure, toneMapped: null, srgb: null },
+      color: { linear: null, exposure: params.exposure, exposed: null, toneMapped: null, srgb: null },
     };
   }
   const [, proceduralFlag, exactFlag, deformedFlag] = c(SLOT.COVER);
@@ -135,6 +135,7 @@ export function buildInspection(read: InspectPixels, params: Readonly<Params>, c
     color: {
       linear: shaded ? v3(linear) : null,
       exposure: params.exposure,
+      exposed: shaded ? scale(v3(linear), params.exposure) : null,
       toneMapped: shaded ? v3(c(SLOT.TONEMAPPED)) : null,
       srgb: [frag[0] * 255, frag[1] * 255, frag[2] * 255],
     },

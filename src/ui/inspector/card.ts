@@ -116,7 +116,8 @@ export function renderCard(card: HTMLElement, r: Inspection, close: () => void):
   parts.push(table('Colour', ['', 'GPU', 'CPU'], [
     [r.environment === 'none' ? 'ambient (strength·albedo·AO)' : `environment (${r.environment})`, r.ambient, cpu?.ambient],
     ['linear, before exposure', r.color.linear, cpu?.color.linear],
-    [`tone-mapped (exposure ${fmt(r.color.exposure)})`, r.color.toneMapped, cpu?.color.toneMapped],
+    [`× exposure ${fmt(r.color.exposure)}`, r.color.exposed, null],
+    ['tone-mapped', r.color.toneMapped, cpu?.color.toneMapped],
     ['sRGB 0–255', r.color.srgb, cpu?.color.srgb],
   ]));
   if (r.bump) {
