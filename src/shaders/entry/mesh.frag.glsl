@@ -354,7 +354,7 @@ void shadeFragment() {
 #endif
   vec3 V = normalize(u_cameraPosition - v_worldPosition);
   SurfacePoint s = materialSurface(v_worldPosition, shadingNormal(uv0, uv1), V, baseColor, factors, texels, overrideMaterial());
-  INSPECT_SURFACE(s);
+  inspectRecordSurface(s);
 
 #ifdef PROCEDURAL
   // ---- Procedural imperfections: one noise field, every layer (thesis chapter 3) ----------
@@ -371,21 +371,21 @@ void shadeFragment() {
   np.marbleDistortion = u_marbleDistortion;
   np.seed = u_noiseSeed; // a lattice shift inside the hash (noise/field.glsl), not an offset of p
   NoiseField field = sampleNoiseField(p, np, footprint, u_noiseVolume, u_noiseTileOffsets);
-  INSPECT_FIELD(p, footprint, np, field);
+  inspectRecordField(p, footprint, np, field);
 
   PlacementMasks placed = placement(field);
   LayerMasks masks = layerMasks(placed);
-  INSPECT_LAYERS(field, materialLayers(), masks);
+  inspectRecordLayers(field, materialLayers(), masks);
   applyMaterialLayers(s, field, materialLayers(), masks);
   float threshold = bumpThreshold(u_bumpThreshold);
   vec4 heightSource = fieldFractal(field, BUMP_FRACTAL);
   vec4 height = bumpHeight(heightSource, threshold);
-  INSPECT_HEIGHT(heightSource, height, threshold);
+  inspectRecordHeight(heightSource, height, threshold);
 #ifdef BUMP_LAYER
   s.N = normalize(mix(s.N, bumpedNormal(s.N, v_worldPosition, p, height, np, footprint, threshold, u_bumpStrength, u_noiseVolume, u_noiseTileOffsets), masks.bump));
 #endif
   float relief = applyRelief(s, heightSource.x, threshold, reliefLayer(), masks.relief);
-  INSPECT_RELIEF(relief);
+  inspectRecordRelief(relief);
 
   // ---- Nature studies (thesis chapter 1) and pipeline-stage views --------------------------
 #if (STUDY == STUDY_CLOUDS || STUDY == STUDY_SUN) && defined(BAKE)
@@ -436,7 +436,7 @@ void shadeFragment() {
   color += studyReflection(s, natureStudy());
 #endif
   float alpha = gltfAlpha(baseColor.a);
-  INSPECT_SHADED(s, ambient, color, alpha);
+  inspectRecordShaded(s, ambient, color, alpha);
   color = toneMap(color, u_exposure);
   fragColor = vec4(linearToSrgb(color) * alpha, alpha); // premultiplied for the canvas
 }

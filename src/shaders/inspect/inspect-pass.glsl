@@ -4,17 +4,17 @@
 // INSPECT_PAGES pages into a 3×3 target around the pixel and reads them back as floats.
 //
 //   inspectBegin()                          clears the slots (before shadeFragment())
-//   INSPECT_SURFACE(s)                      the material before the layers, V, the world position
-//   INSPECT_FIELD(p, footprint, np, field)  the noise-space position, its pixel footprint, the field
-//   INSPECT_HEIGHT(f, height, threshold)    the bump's fractal, the clamped height (value, gradient)
-//   INSPECT_LAYERS(field, l, masks)         each layer's placement mask and weight
-//   INSPECT_RELIEF(relief)                  the relief colour's weight
-//   INSPECT_SHADED(s, ambient, color)       the surface after layers, bump and relief; the
+//   inspectRecordSurface(s)                 the material before the layers, V, the world position
+//   inspectRecordField(p, footprint, np, field)  the noise-space position, its pixel footprint, the field
+//   inspectRecordHeight(f, height, threshold)    the bump's fractal, the clamped height (value, gradient)
+//   inspectRecordLayers(field, l, masks)    each layer's placement mask and weight
+//   inspectRecordRelief(relief)             the relief colour's weight
+//   inspectRecordShaded(s, ambient, color, alpha)  the surface after layers, bump and relief; the
 //                                           ambient / environment term; the colour before exposure
 //   inspectEnd()                            adds each octave (frequency, amplitude, band-limit
 //                                           weight, noise value) and each light's Cook-Torrance
 //                                           terms (brdf/terms.glsl), then writes the page
-// Without INSPECT the hooks are empty, so the lit variants are unchanged.
+// Without INSPECT the recorders are empty macros of the same names, so the lit variants are unchanged.
 // The slot numbers are mirrored by src/inspect/layout.ts (tests/unit/inspect/layout.test.ts
 // checks they agree).
 
@@ -77,7 +77,6 @@ void inspectRecordSurface(SurfacePoint s) {
   inspectSlots[INSPECT_SLOT_BASE2] = vec4(s.metallic, s.ao, 0.0, 0.0);
   inspectSurface = s;
 }
-#define INSPECT_SURFACE(s) inspectRecordSurface(s)
 
 #ifdef PROCEDURAL
 void inspectRecordField(vec3 p, float footprint, NoiseParams np, NoiseField field) {
@@ -91,14 +90,12 @@ void inspectRecordField(vec3 p, float footprint, NoiseParams np, NoiseField fiel
   inspectSlots[INSPECT_SLOT_NOISE_P] = vec4(p, footprint);
   inspectSlots[INSPECT_SLOT_FIELD].xyz = vec3(field.fbm.x, field.turbulence.x, field.marble.x);
 }
-#define INSPECT_FIELD(p, footprint, np, field) inspectRecordField(p, footprint, np, field)
 
 void inspectRecordHeight(vec4 f, vec4 height, float threshold) {
   inspectSlots[INSPECT_SLOT_FIELD].w = f.x;
   inspectSlots[INSPECT_SLOT_HEIGHT] = vec4(height.x, threshold, f.x < threshold ? 0.0 : 1.0, 0.0);
   inspectSlots[INSPECT_SLOT_GRADIENT] = vec4(height.yzw, 0.0);
 }
-#define INSPECT_HEIGHT(f, height, threshold) inspectRecordHeight(f, height, threshold)
 
 // The weights applyMaterialLayers (material/layers.glsl) mixes with; 0 for a layer that is off.
 void inspectRecordLayers(NoiseField field, MaterialLayers l, LayerMasks m) {
@@ -119,8 +116,9 @@ void inspectRecordLayers(NoiseField field, MaterialLayers l, LayerMasks m) {
 #endif
   inspectSlots[INSPECT_SLOT_LAYERS] = w;
 }
-#define INSPECT_LAYERS(field, l, m) inspectRecordLayers(field, l, m)
-#define INSPECT_RELIEF(relief) inspectSlots[INSPECT_SLOT_MATERIAL].z = relief
+void inspectRecordRelief(float relief) {
+  inspectSlots[INSPECT_SLOT_MATERIAL].z = relief;
+}
 #endif
 
 void inspectRecordShaded(SurfacePoint s, vec3 ambient, vec3 color, float alpha) {
@@ -132,7 +130,6 @@ void inspectRecordShaded(SurfacePoint s, vec3 ambient, vec3 color, float alpha) 
   inspectSlots[INSPECT_SLOT_LINEAR] = vec4(color, alpha);
   inspectSlots[INSPECT_SLOT_TONEMAPPED] = vec4(toneMap(color, u_exposure), 0.0);
 }
-#define INSPECT_SHADED(s, ambient, color, alpha) inspectRecordShaded(s, ambient, color, alpha)
 
 // Each octave of the noise loop (noise/fractal.glsl octaveSums), one by one.
 void inspectOctaves() {
@@ -203,17 +200,13 @@ void inspectEnd() {
 
 #endif // INSPECT
 
-#ifndef INSPECT_SURFACE
-#define INSPECT_SURFACE(s)
-#endif
-#ifndef INSPECT_FIELD
-#define INSPECT_FIELD(p, footprint, np, field)
-#define INSPECT_HEIGHT(f, height, threshold)
-#define INSPECT_LAYERS(field, l, m)
-#define INSPECT_RELIEF(relief)
-#endif
-#ifndef INSPECT_SHADED
-#define INSPECT_SHADED(s, ambient, color, alpha)
+#ifndef INSPECT
+#define inspectRecordSurface(s)
+#define inspectRecordField(p, footprint, np, field)
+#define inspectRecordHeight(f, height, threshold)
+#define inspectRecordLayers(field, l, m)
+#define inspectRecordRelief(relief)
+#define inspectRecordShaded(s, ambient, color, alpha)
 #endif
 
 #endif
