@@ -9,6 +9,7 @@ import type { CameraPose } from './params/camera-pose';
 import type { BundledModel, Session } from './session';
 import { filesFromFileList, type InputFile } from './gltf/load';
 import type { CompareResult, Comparisons, SweepResult } from './compare/comparisons';
+import type { Inspection } from './inspect/inspection';
 
 export type { BundledModel } from './session';
 
@@ -39,6 +40,8 @@ export interface PatinaApi {
   compare(spec: string | null): Promise<CompareResult | null>;
   /** Sweep sheet of one or two parameters (`id:v1,v2[;id2:w1,w2]`); null closes. Resolves once every tile is drawn. */
   sweep(spec: string | null): Promise<SweepResult | null>;
+  /** The pixel inspector: every value the shader computes at canvas CSS pixel (x, y), read back from the GPU, with the CPU mirror's beside it (README, "Pixel inspector"). */
+  inspect(x: number, y: number): Promise<Inspection>;
 }
 
 export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>, comparisons: () => Promise<Comparisons>): PatinaApi {
@@ -74,5 +77,9 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
     locateVertex: (primitive, vertex) => app.locateVertex(primitive, vertex),
     compare: async (spec) => (await comparisons()).compare(spec),
     sweep: async (spec) => (await comparisons()).sweep(spec),
+    async inspect(x, y) {
+      const { inspectAt } = await import('./inspect/inspect');
+      return inspectAt(app, store.get(), x, y);
+    },
   };
 }

@@ -26,6 +26,7 @@ precision highp float;
 #include "material/normal.glsl"
 #include "material/gltf-material.glsl"
 #include "lighting/point-lights.glsl"
+#include "brdf/terms.glsl" // the inspector's and the light views' terms (included here: outside any variant's #if)
 #if ENVIRONMENT != ENVIRONMENT_NONE
 #include "lighting/ibl.glsl"
 #endif
@@ -37,6 +38,7 @@ precision highp float;
 #include "material/debug-views.glsl"
 #include "masks/placement.glsl"
 #include "masks/mask-views.glsl"
+#include "lighting/light-views.glsl"
 #endif
 
 in vec3 v_worldPosition;
@@ -158,6 +160,7 @@ uniform float u_sunIntensity, u_limbDarkening;
 uniform vec3 u_marbleColorA, u_marbleColorB;
 uniform float u_marbleSharpness;
 uniform vec3 u_waterColor;
+uniform int u_debugLight; // 1-based: the light the BRDF views show (schema debugLight)
 // Placement masks (schema group Placement) and the model's lowest and highest y.
 uniform float u_maskEdgeWidth, u_maskCurvature, u_maskBreakup, u_maskLevel, u_maskContrast, u_maskHeightRange;
 uniform vec3 u_maskUp;
@@ -170,6 +173,14 @@ layout(location = 1) out vec4 bakeOrm;        // occlusion, roughness, metallic 
 layout(location = 2) out vec4 bakeEmissive;   // linear emission (a float target)
 layout(location = 3) out vec4 bakeNormal;     // world-space shading normal; w = 1: texel covered
 vec4 fragColor; // the lit paths below still assign it; nothing reads it
+#elif defined(INSPECT)
+// The pixel inspector's read-back pass (inspect/inspect-pass.glsl): four float targets per page.
+layout(location = 0) out vec4 inspectTarget0;
+layout(location = 1) out vec4 inspectTarget1;
+layout(location = 2) out vec4 inspectTarget2;
+layout(location = 3) out vec4 inspectTarget3;
+uniform int u_inspectPage;
+vec4 fragColor; // what the lit pass would write, read back as one of the slots
 #else
 out vec4 fragColor;
 #endif
@@ -191,6 +202,7 @@ void bakeTargets(SurfacePoint s, vec3 emission, float alpha) {
   bakeNormal = vec4(s.N, 1.0);
 }
 #endif
+#include "inspect/inspect-pass.glsl"
 
 // ---- The varyings and uniforms, gathered for the chunks ----------------------------------
 
@@ -325,7 +337,7 @@ NatureStudy natureStudy() {
 }
 #endif
 
-void main() {
+void shadeFragment() {
 #ifdef UNLIT_FLAT
   fragColor = vec4(0.8, 0.8, 0.8, 1.0);
   return;
@@ -342,6 +354,7 @@ void main() {
 #endif
   vec3 V = normalize(u_cameraPosition - v_worldPosition);
   SurfacePoint s = materialSurface(v_worldPosition, shadingNormal(uv0, uv1), V, baseColor, factors, texels, overrideMaterial());
+  inspectRecordSurface(s);
 
 #ifdef PROCEDURAL
   // ---- Procedural imperfections: one noise field, every layer (thesis chapter 3) ----------
@@ -358,17 +371,21 @@ void main() {
   np.marbleDistortion = u_marbleDistortion;
   np.seed = u_noiseSeed; // a lattice shift inside the hash (noise/field.glsl), not an offset of p
   NoiseField field = sampleNoiseField(p, np, footprint, u_noiseVolume, u_noiseTileOffsets);
+  inspectRecordField(p, footprint, np, field);
 
   PlacementMasks placed = placement(field);
   LayerMasks masks = layerMasks(placed);
+  inspectRecordLayers(field, materialLayers(), masks);
   applyMaterialLayers(s, field, materialLayers(), masks);
   float threshold = bumpThreshold(u_bumpThreshold);
   vec4 heightSource = fieldFractal(field, BUMP_FRACTAL);
   vec4 height = bumpHeight(heightSource, threshold);
+  inspectRecordHeight(heightSource, height, threshold);
 #ifdef BUMP_LAYER
   s.N = normalize(mix(s.N, bumpedNormal(s.N, v_worldPosition, p, height, np, footprint, threshold, u_bumpStrength, u_noiseVolume, u_noiseTileOffsets), masks.bump));
 #endif
   float relief = applyRelief(s, heightSource.x, threshold, reliefLayer(), masks.relief);
+  inspectRecordRelief(relief);
 
   // ---- Nature studies (thesis chapter 1) and pipeline-stage views --------------------------
 #if (STUDY == STUDY_CLOUDS || STUDY == STUDY_SUN) && defined(BAKE)
@@ -384,6 +401,15 @@ void main() {
   // The bake keeps the final material, whatever view the page shows.
 #elif defined(PLACEMENT_VIEW)
   fragColor = vec4(vec3(maskViewValue(placed, masks, placementCurvature(), u_maskCurvature)), 1.0);
+  return;
+#elif defined(LIGHT_VIEW)
+  fragColor = vec4(lightViewColor(s, u_lightOn, u_lightPosition, u_lightColor, u_lightIntensity, u_debugLight - 1, u_exposure), 1.0);
+  return;
+#elif DEBUG_VIEW == DEBUG_VIEW_OCTAVES
+  fragColor = vec4(octavesKeptColor(np, footprint), 1.0);
+  return;
+#elif DEBUG_VIEW == DEBUG_VIEW_HEIGHT_CONTOUR
+  fragColor = vec4(heightContourColor(heightSource.x, threshold, height), 1.0);
   return;
 #elif DEBUG_VIEW != DEBUG_VIEW_FINAL
   fragColor = vec4(debugViewColor(field, height, s, relief, vertexAoVarying()), 1.0);
@@ -409,7 +435,18 @@ void main() {
 #ifdef PROCEDURAL
   color += studyReflection(s, natureStudy());
 #endif
-  color = toneMap(color, u_exposure);
   float alpha = gltfAlpha(baseColor.a);
+  inspectRecordShaded(s, ambient, color, alpha);
+  color = toneMap(color, u_exposure);
   fragColor = vec4(linearToSrgb(color) * alpha, alpha); // premultiplied for the canvas
+}
+
+void main() {
+#ifdef INSPECT
+  inspectBegin();
+#endif
+  shadeFragment();
+#ifdef INSPECT
+  inspectEnd();
+#endif
 }
