@@ -8,6 +8,7 @@ import type { CheckedPartial } from './params/validate';
 import type { CameraPose } from './params/camera-pose';
 import type { BundledModel, Session } from './session';
 import { filesFromFileList, type InputFile } from './gltf/load';
+import type { HeightResult } from './params/height-source';
 
 export type { BundledModel } from './session';
 
@@ -34,6 +35,10 @@ export interface PatinaApi {
   time(seconds?: number): number;
   /** Where a vertex of a triangle primitive is drawn now (canvas CSS px) and its posed and rest positions; null if there is no such vertex. */
   locateVertex(primitive: number, vertex: number): ReturnType<App['locateVertex']>;
+  /** Replaces the bump's fractal by the GLSL function `float height(vec3 p) { … }` (null: the built-in); resolves once drawn. */
+  setHeight(source: string | null): Promise<HeightResult>;
+  /** The live height function's source on screen, or null for the built-in. */
+  height(): string | null;
 }
 
 export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>): PatinaApi {
@@ -67,5 +72,7 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
       return app.time;
     },
     locateVertex: (primitive, vertex) => app.locateVertex(primitive, vertex),
+    setHeight: (source) => session.setHeight(source),
+    height: () => session.height,
   };
 }

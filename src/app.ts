@@ -23,6 +23,8 @@ import { mat4 } from 'gl-matrix';
 import { ModelMaskData } from './render/model-mask-data';
 import type { MeshMaskStatus } from './render/mesh-masks';
 import type { ExportedMaterial, ExportResult } from './export/glb-export';
+import { userHeightErrors } from './render/user-height';
+import { checkHeightSource, type HeightResult } from './params/height-source';
 
 export type AppState = 'loading' | 'ready' | 'error';
 
@@ -153,6 +155,8 @@ export class App {
   private floor: Floor | null = null;
   /** The fast noise's volume, created when noiseQuality=fast first draws; baked again after context loss. */
   private noiseVolume: NoiseVolume | null = null;
+  /** The live height function's source in place of the bump's fractal (null: the built-in); only a source that compiled. */
+  private userHeight: string | null = null;
   /** The animation runtime's lazy chunk, once a model with a rig needed it. */
   private deformModule: typeof import('./render/deform/deform-kit') | null = null;
   /** Seconds on the animation clock; advances only while something animates and play is on. */
@@ -224,7 +228,7 @@ export class App {
         if (this.lost) throw new Error('the WebGL context is lost; the model will be shown when it is restored');
         const next = this.gpuModelFor(asset, images);
         const params = this.store.peek();
-        this.renderer.warmUp(next, params, this.environmentFor(params), null, this.noiseVolumeFor(params));
+        this.renderer.warmUp(next, params, this.environmentFor(params), null, this.noiseVolumeFor(params), this.userHeight);
         this.maskData.setModel(next, next.asset === this.gpuModel?.asset);
         this.gpuModel?.dispose();
         this.gpuModel = next;
@@ -380,6 +384,29 @@ export class App {
     this.requestRender();
   }
 
+  /** The live height function on screen (null: the built-in fractal). */
+  get heightSource(): string | null {
+    return this.userHeight;
+  }
+
+  /**
+   * Replaces the bump's fractal by the live height function `source` (null: back to the
+   * built-in). A source that fails its checks or does not compile changes nothing (the last good
+   * picture stays) and comes back as errors at its own lines; resolves once the result is drawn.
+   */
+  async setHeight(source: string | null): Promise<HeightResult> {
+    if (source !== null) {
+      const errors = checkHeightSource(source);
+      if (errors.length) return { ok: false, errors };
+      const params = this.store.peek();
+      const failed = this.lost ? null : this.renderer.checkUserHeight(source, this.gpuModel, params, this.environmentFor(params), this.noiseVolumeFor(params));
+      if (failed) return { ok: false, errors: userHeightErrors(failed) };
+    }
+    this.userHeight = source;
+    await this.nextFrame();
+    return { ok: true, errors: [] };
+  }
+
   /** Freezes the clock at `seconds` (the ?t= of shared links and tests) and redraws. */
   setTime(seconds: number): void {
     this.time = seconds;
@@ -499,7 +526,7 @@ export class App {
     this.maskData.need(params);
     const noiseVolume = this.noiseVolumeFor(params);
     this.poseModel(params);
-    return { model: this.gpuModel, vertexAo: this.maskData.vertexAo, noiseVolume, camera: this.camera, params, time: this.time, scene, environment, floor, transparent: this.options.alpha ?? false, width, height };
+    return { model: this.gpuModel, vertexAo: this.maskData.vertexAo, noiseVolume, camera: this.camera, params, time: this.time, scene, environment, floor, userHeight: this.userHeight, transparent: this.options.alpha ?? false, width, height };
   }
 
   private noiseVolumeFor(params: Readonly<Params>): NoiseVolume | null {

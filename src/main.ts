@@ -139,6 +139,10 @@ async function boot(): Promise<void> {
   session = s;
   s.setPreset(fromUrl.preset);
   for (const w of [...page.warnings, ...fromUrl.warnings]) messages.show('warning', w, undefined, { group: 'url' });
+  // ?height=: compiled before the first load, so the first frame already shows it.
+  const heightFromUrl = fromUrl.height === null ? null : s.setHeight(fromUrl.height).then((r) => {
+    if (!r.ok) messages.show('warning', `The height function in the link does not compile (the built-in height is used): ${r.errors.map((e) => `line ${e.line}: ${e.message}`).join('; ')}`, undefined, { group: 'url' });
+  });
 
   let toolbar: Toolbar | null = null;
   if (withUi) {
@@ -197,6 +201,7 @@ async function boot(): Promise<void> {
     .then(() => {
       // The first load frames the model (camera home); a camera from the link goes on top.
       if (fromUrl.camera) s.setCamera(fromUrl.camera);
+      return heightFromUrl ?? undefined;
     });
   window.patina = createApi(app, store, s, ready);
   if (!page.embed) void ready.then(() => startUrlSync(s));

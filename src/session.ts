@@ -10,6 +10,7 @@ import { queryString, writeUrl, type ShareState } from './params/link';
 import type { CameraPose } from './params/camera-pose';
 import { EMBED_ONLY_KEYS } from './params/page-keys';
 import type { InputFile } from './gltf/load';
+import type { HeightResult } from './params/height-source';
 
 export interface BundledModel {
   id: string;
@@ -22,7 +23,8 @@ export type SessionEvent =
   | { type: 'model'; ref: string | null; name: string | null }
   | { type: 'model-error'; message: string }
   | { type: 'preset'; id: string | null }
-  | { type: 'camera' };
+  | { type: 'camera' }
+  | { type: 'height' };
 
 export class Session {
   /** Bundled id or URL of the model on screen; null when it came from local files. */
@@ -87,6 +89,18 @@ export class Session {
     if (!ids) this.setPreset(null);
   }
 
+  /** The live height function on screen (null: the built-in fractal). */
+  get height(): string | null {
+    return this.app.heightSource;
+  }
+
+  /** Replaces the bump's fractal by a height function (null: the built-in); see App.setHeight. */
+  async setHeight(source: string | null): Promise<HeightResult> {
+    const result = await this.app.setHeight(source);
+    if (result.ok) this.emit({ type: 'height' });
+    return result;
+  }
+
   camera(): CameraPose {
     const s = this.app.camera.state;
     return { yaw: s.yaw, pitch: s.pitch, distance: s.distance, target: [...s.target], fovY: s.fovY };
@@ -118,7 +132,7 @@ export class Session {
   }
 
   shareState(): ShareState {
-    return { params: this.store.peek(), model: this.modelRef, camera: this.cameraIfMoved(), preset: this.presetId };
+    return { params: this.store.peek(), model: this.modelRef, camera: this.cameraIfMoved(), preset: this.presetId, height: this.app.heightSource };
   }
 
   /** The query for the current state, keeping the page's other keys. */

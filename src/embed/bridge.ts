@@ -139,6 +139,8 @@ export class EmbedBridge {
         const result = await s.app.exportGlb({ size: req.size });
         return { glb: result.blob, bytes: result.blob.size, size: result.size, materials: result.materials, warnings: result.warnings };
       }
+      case 'height':
+        return s.setHeight(req.source);
     }
   }
 

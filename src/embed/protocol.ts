@@ -9,6 +9,8 @@
 //   load       { url }                      bundled id, relative or http(s) URL → { model }
 //   camera     { camera?: {yaw?, pitch?, distance?, target?, fovY?} | "home" } → the camera
 //   screenshot { scale?: 0.25…4 }           → { dataUrl: "data:image/png;base64,…", width, height }
+//   height     { source: string | null }    the live height function (GLSL text ≤ 8 KiB, compiled
+//                                           as GLSL only; null: the built-in) → { ok, errors: [{ line, message }] }
 // Reply    Patina → host: { api: "patina", version: 1, id, ok: true, result } | { …, ok: false, error }
 // Event    Patina → host: { api: "patina", version: 1, event: "ready"|"change"|"load"|"error", data }
 
@@ -18,6 +20,7 @@ import { PRESET_BY_ID } from '../params/presets';
 import { checkCameraPose, type CameraPose } from '../params/camera-pose';
 import { normaliseOrigin } from '../params/page-options';
 import { modelRefProblem } from '../model-url';
+import { HEIGHT_SOURCE_MAX_BYTES } from '../params/height-source';
 
 export const API_NAME = 'patina';
 export const API_VERSION = 1;
@@ -32,7 +35,8 @@ export type Request =
   | { id: RequestId; type: 'load'; url: string }
   | { id: RequestId; type: 'camera'; camera: Partial<CameraPose> | 'home' | null }
   | { id: RequestId; type: 'screenshot'; scale: number }
-  | { id: RequestId; type: 'export'; size: number };
+  | { id: RequestId; type: 'export'; size: number }
+  | { id: RequestId; type: 'height'; source: string | null };
 
 export type RequestType = Request['type'];
 
@@ -65,6 +69,7 @@ const PAYLOAD: Record<RequestType, string[]> = {
   camera: ['camera'],
   screenshot: ['scale'],
   export: ['size'],
+  height: ['source'],
 };
 
 /** Texture sizes an `export` request may ask for (as the page's Export worn GLB). */
@@ -127,6 +132,12 @@ export function parseRequest(data: unknown): Parsed {
       const size = data.size ?? 2048;
       if (!finite(size) || !EXPORT_REQUEST_SIZES.includes(size)) return fail(`size must be one of ${EXPORT_REQUEST_SIZES.join(', ')}`);
       return { ok: true, request: { id, type: 'export', size } };
+    }
+    case 'height': {
+      const source = data.source;
+      if (source !== null && typeof source !== 'string') return fail('source must be the GLSL text of float height(vec3 p) { … }, or null for the built-in height');
+      if (typeof source === 'string' && new TextEncoder().encode(source).length > HEIGHT_SOURCE_MAX_BYTES) return fail(`source is larger than ${HEIGHT_SOURCE_MAX_BYTES} bytes`);
+      return { ok: true, request: { id, type: 'height', source } };
     }
   }
 }

@@ -12,25 +12,45 @@ export interface ShaderSource {
   lineMap: SourceLine[];
 }
 
+/** One diagnostic of a compile log, at the chunk file and line it came from. */
+export interface CompileDiagnostic {
+  file: string;
+  line: number;
+  message: string;
+}
+
 export class ShaderError extends Error {
-  constructor(message: string) {
+  constructor(
+    message: string,
+    /** The compile log's errors by chunk and line (empty for errors that are not the compiler's). */
+    readonly diagnostics: readonly CompileDiagnostic[] = [],
+  ) {
     super(message);
     this.name = 'ShaderError';
   }
 }
 
+const LOG_LINE = /^(?:ERROR|WARNING):\s*\d+:(\d+):\s*(.*)$/;
+const logLines = (log: string): string[] => log.split('\n').map((l) => l.trim()).filter((l) => l !== '' && !/^\x00?$/.test(l));
+
 /** Rewrites ANGLE/driver logs ("ERROR: 0:42: 'x' : undeclared") to "perlin.glsl:12: 'x' : undeclared". */
 export function mapCompileLog(log: string, lineMap: SourceLine[]): string {
-  return log
-    .split('\n')
-    .filter((l) => l.trim() !== '' && !/^\s*\x00?\s*$/.test(l))
+  return logLines(log)
     .map((l) => {
-      const m = /^(?:ERROR|WARNING):\s*\d+:(\d+):\s*(.*)$/.exec(l.trim());
-      if (!m) return l.trim();
-      const where = lineMap[Number(m[1]) - 1];
-      return where ? `${where.file}:${where.line}: ${m[2]}` : l.trim();
+      const m = LOG_LINE.exec(l);
+      const where = m ? lineMap[Number(m[1]) - 1] : undefined;
+      return where ? `${where.file}:${where.line}: ${m![2]}` : l;
     })
     .join('\n');
+}
+
+/** The ERROR lines of a driver log, each at its chunk file and line (lines the map does not know are left out). */
+export function compileDiagnostics(log: string, lineMap: SourceLine[]): CompileDiagnostic[] {
+  return logLines(log).flatMap((l) => {
+    const m = /^ERROR:/.test(l) ? LOG_LINE.exec(l) : null;
+    const where = m ? lineMap[Number(m[1]) - 1] : undefined;
+    return where ? [{ file: where.file, line: where.line, message: m![2] }] : [];
+  });
 }
 
 function compile(gl: WebGL2RenderingContext, type: number, src: ShaderSource): WebGLShader {
@@ -67,17 +87,20 @@ export function linkProgram(gl: WebGL2RenderingContext, vs: ShaderSource, fs: Sh
   try {
     if (!gl.getProgramParameter(program, gl.LINK_STATUS)) {
       const errors: string[] = [];
+      const diagnostics: CompileDiagnostic[] = [];
       for (const [shader, src, stage] of [
         [v, vs, 'vertex'],
         [f, fs, 'fragment'],
       ] as const) {
         if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS)) {
-          errors.push(`${stage} shader:\n${mapCompileLog(gl.getShaderInfoLog(shader) ?? '', src.lineMap)}`);
+          const log = gl.getShaderInfoLog(shader) ?? '';
+          errors.push(`${stage} shader:\n${mapCompileLog(log, src.lineMap)}`);
+          diagnostics.push(...compileDiagnostics(log, src.lineMap));
         }
       }
       if (errors.length === 0) errors.push(`link failed: ${gl.getProgramInfoLog(program) ?? ''}`);
       gl.deleteProgram(program);
-      throw new ShaderError(errors.join('\n'));
+      throw new ShaderError(errors.join('\n'), diagnostics);
     }
   } finally {
     gl.deleteShader(v);

@@ -2,7 +2,8 @@
 //
 // The query holds every parameter that differs from its default (url.ts, the value codec), the
 // model (`model=<bundled id or URL>`), the camera (`cam=`, camera-pose.ts) and the preset
-// (`preset=<id>`, url-preset.ts). Page options (page-options.ts) and every other key the link does
+// (`preset=<id>`, url-preset.ts) and the live height function (`height=<base64url>`,
+// height-source.ts). Page options (page-options.ts) and every other key the link does
 // not own (page-keys.ts) are kept as they were by a rewrite.
 
 import { defaults, type Params } from './schema';
@@ -10,6 +11,7 @@ import { decodeCamera, encodeCamera, type CameraPose } from './camera-pose';
 import { PARAM_KEYS, readParamValues, writeParamValues } from './url';
 import { presetBase, presetModel, readPreset } from './url-preset';
 import { WRITTEN_KEYS } from './page-keys';
+import { checkHeightSource, decodeHeightParam, encodeHeightParam } from './height-source';
 
 export interface ShareState {
   params: Readonly<Params>;
@@ -18,6 +20,8 @@ export interface ShareState {
   /** null when the camera is at the model's home view. */
   camera: CameraPose | null;
   preset: string | null;
+  /** The live height function's source; null for the built-in (absent: null). */
+  height?: string | null;
 }
 
 export interface UrlRead {
@@ -29,6 +33,8 @@ export interface UrlRead {
   /** The model to open: explicit `model=`, else the preset's model, else null (the app's default). */
   model: string | null;
   camera: CameraPose | null;
+  /** The live height function from `height=` (checked, not yet compiled), or null. */
+  height: string | null;
   /** Plain-language problems, one per ignored or clamped key (shown in the page). */
   warnings: string[];
 }
@@ -54,7 +60,16 @@ export function readUrl(search: URLSearchParams): UrlRead {
       if (c.clamped.length) warnings.push(`cam=${cam} in the link is outside the camera's range (${c.clamped.join(', ')}); using ${encodeCamera(camera)}.`);
     }
   }
-  return { preset, explicit: values.explicit, params, model, camera, warnings };
+  return { preset, explicit: values.explicit, params, model, camera, height: readHeight(search.get('height'), warnings), warnings };
+}
+
+function readHeight(raw: string | null, warnings: string[]): string | null {
+  if (raw === null) return null;
+  const source = decodeHeightParam(raw);
+  const problems = source === null ? ['it is not base64url of a text'] : checkHeightSource(source).map((e) => `line ${e.line}: ${e.message}`);
+  if (!problems.length) return source;
+  warnings.push(`Ignored height= in the link (the built-in height is used): ${problems.join('; ')}.`);
+  return null;
 }
 
 /**
@@ -75,6 +90,7 @@ export function writeUrl(base: URLSearchParams, state: ShareState, options: { de
   if (state.model && state.model !== implied) out.set('model', state.model);
   writeParamValues(out, state.params, [defaults(), presetBase(state.preset)]);
   if (state.camera) out.set('cam', encodeCamera(state.camera));
+  if (state.height) out.set('height', encodeHeightParam(state.height));
   return out;
 }
 

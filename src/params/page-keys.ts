@@ -15,6 +15,7 @@ export const PAGE_KEYS = [
   { key: 'model', meaning: 'bundled model id or URL of the model to open', written: true },
   { key: 'cam', meaning: 'camera pose yaw,pitch,distance,tx,ty,tz[,fovY]', written: true },
   { key: 'preset', meaning: 'preset applied under the explicit parameters', written: true },
+  { key: 'height', meaning: 'the live height function: base64url of its GLSL source', written: true },
   { key: 'embed', meaning: 'embed=1: no panel, a small overlay', embedOnly: true },
   { key: 'controls', meaning: 'controls=0: no UI at all', embedOnly: true },
   { key: 'zoom', meaning: 'zoom=0: the wheel scrolls the host page', embedOnly: true },

@@ -65,3 +65,10 @@ export function variantKey(vs: string, fs: string, defines: Readonly<Record<stri
     .map((k) => `${k}=${defines[k]}`);
   return `${vs}|${fs}|${parts.join(',')}`;
 }
+
+/** 32-bit FNV-1a of a text: short, stable names for chunk texts in cache keys and defines. */
+export function sourceHash(text: string): number {
+  let h = 0x811c9dc5;
+  for (let i = 0; i < text.length; i++) h = Math.imul(h ^ text.charCodeAt(i), 0x01000193);
+  return h >>> 0;
+}

@@ -24,6 +24,7 @@ export function withDerivedDefines(d: Defines): Defines {
     // Nothing reads the noise: drop every procedural switch so all such variants share one program.
     for (const k of Object.keys(out)) if (PROCEDURAL_KEYS.has(k)) delete out[k];
     delete out.HAS_MESH_MASKS;
+    delete out.USER_HEIGHT; // the live height function is read only by the procedural block
     return out;
   }
   out.PROCEDURAL = true;

@@ -1,11 +1,13 @@
 // Shader variants: one program per (entry points, sorted defines), compiled once and cached.
 // A variant that fails to compile is remembered with its error, so it is not retried each frame.
 // Every program also gets the named enum constants (STUDY_WATER …, see enum-defines.ts); they
-// are the same for every variant, so they are not part of the cache key.
+// are the same for every variant, so they are not part of the cache key. A variant may replace
+// chunks of the library with its own text (the live height function, render/user-height.ts); its
+// defines must then name that text (USER_HEIGHT = its hash), so the key tells the variants apart.
 
 import { linkProgram, ShaderError, type ShaderSource } from '../gl/program';
 import { ENUM_CONSTANTS } from './enum-defines';
-import { resolveIncludes, variantKey, withDefines } from './include';
+import { resolveIncludes, sourceHash, variantKey, withDefines } from './include';
 
 export type Defines = Record<string, string | number | boolean>;
 
@@ -37,12 +39,12 @@ export class ProgramCache {
     private sources: Readonly<Record<string, string>>,
   ) {}
 
-  /** The program for a variant, or the ShaderError that stops it from compiling. */
-  get(vs: string, fs: string, defines: Defines): Program | ShaderError {
+  /** The program for a variant, or the ShaderError that stops it from compiling; `chunks` replace library files (path → text). */
+  get(vs: string, fs: string, defines: Defines, chunks?: Readonly<Record<string, string>>): Program | ShaderError {
     const key = variantKey(vs, fs, defines);
     let p = this.programs.get(key);
     if (!p) {
-      p = this.build(vs, fs, defines);
+      p = this.build(vs, fs, defines, chunks);
       this.programs.set(key, p);
     }
     return p;
@@ -52,19 +54,20 @@ export class ProgramCache {
     return this.programs.size;
   }
 
-  private resolved(entry: string): ShaderSource {
-    let s = this.sourceCache.get(entry);
+  private resolved(entry: string, chunks?: Readonly<Record<string, string>>): ShaderSource {
+    const chunkKey = chunks ? Object.entries(chunks).map(([path, text]) => `|${path}:${sourceHash(text)}`).join('') : '';
+    let s = this.sourceCache.get(entry + chunkKey);
     if (!s) {
-      s = resolveIncludes(entry, this.sources);
-      this.sourceCache.set(entry, s);
+      s = resolveIncludes(entry, chunks ? { ...this.sources, ...chunks } : this.sources);
+      this.sourceCache.set(entry + chunkKey, s);
     }
     return s;
   }
 
-  private build(vs: string, fs: string, defines: Defines): Program | ShaderError {
+  private build(vs: string, fs: string, defines: Defines, chunks?: Readonly<Record<string, string>>): Program | ShaderError {
     const all = { ...ENUM_CONSTANTS, ...defines };
     try {
-      const linked = linkProgram(this.gl, withDefines(this.resolved(vs), all), withDefines(this.resolved(fs), all));
+      const linked = linkProgram(this.gl, withDefines(this.resolved(vs, chunks), all), withDefines(this.resolved(fs, chunks), all));
       return new Program(this.gl, linked.program, new Set(linked.uniforms.keys()));
     } catch (e) {
       return e instanceof ShaderError ? e : new ShaderError(e instanceof Error ? e.message : String(e));

@@ -22,6 +22,7 @@ import { shadingReadsVertexAo, type ModelVertexAo, type VertexAoMap } from './ma
 import { bindNoiseVolumeUnit, type NoiseVolume } from './noise-volume/noise-volume';
 import { tileCellsFor } from './noise-volume/tiled-noise';
 import { drawLineSets } from './line-pass';
+import { userHeightChunks, userHeightDefines } from './user-height';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
@@ -59,6 +60,8 @@ export interface Frame {
   vertexAo?: ModelVertexAo | null;
   /** The fast noise's tiled volume, read under noiseQuality = fast; absent or failed: the exact noise. */
   noiseVolume?: NoiseVolume | null;
+  /** The live height function's source (render/user-height.ts) in place of the bump's fractal; absent or null: the built-in. */
+  userHeight?: string | null;
   /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
   transparent: boolean;
   width: number;
@@ -98,6 +101,8 @@ interface FrameInputs {
   noiseVolume: NoiseVolume | null;
   /** The model's pose (its moving primitives' matrices and textures), or null. */
   motion: ModelMotion | null;
+  /** Library chunks this frame's variants replace (the live height function), or undefined. */
+  chunks: Readonly<Record<string, string>> | undefined;
   /** Programs whose frame-wide uniforms are already set this frame. */
   uploaded: Set<Program>;
   shaderError: string | null;
@@ -153,8 +158,9 @@ export class Renderer {
     uniforms: readonly FrameUniform[] = frameUniforms(params),
     vertexAo: ModelVertexAo | null = null,
     noiseVolume: NoiseVolume | null = null,
+    userHeight: string | null = null,
   ): FrameInputs {
-    const defines = { ...paramDefines(params), ...this.options.extraDefines };
+    const defines = { ...paramDefines(params), ...this.options.extraDefines, ...userHeightDefines(userHeight) };
     // No maps (none, not built, or failed): the constant ambient term.
     if (!environment) defines.ENVIRONMENT = ENUM_CONSTANTS.ENVIRONMENT_NONE;
     // No volume (exact asked for, or its bake failed): the computed noise.
@@ -164,14 +170,30 @@ export class Renderer {
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
     const heightRange = model?.heightRange ?? [-1, 1];
     if (!shadingReadsVertexAo(params)) vertexAo = null;
-    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, noiseVolume, motion: model?.motion ?? null, uploaded: new Set(), shaderError: null };
+    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, noiseVolume, motion: model?.motion ?? null, chunks: userHeightChunks(userHeight), uploaded: new Set(), shaderError: null };
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
-  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null, vertexAo: ModelVertexAo | null = null, noiseVolume: NoiseVolume | null = null): void {
+  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null, vertexAo: ModelVertexAo | null = null, noiseVolume: NoiseVolume | null = null, userHeight: string | null = null): void {
     const volume = this.prepareNoiseVolume(noiseVolume, params, model).volume;
-    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null, undefined, vertexAo, volume);
+    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null, undefined, vertexAo, volume, userHeight);
     for (const prim of model.primitives) this.programFor(prim, inputs);
+  }
+
+  /**
+   * Compiles the live height function `source` into the variant the model's first primitive
+   * draws now (with the bump forced on when no procedural layer is), so its errors are known
+   * before it replaces the height on screen. Null when it compiles.
+   */
+  checkUserHeight(source: string, model: GpuModel | null, params: Readonly<Params>, environment: Environment | null = null, noiseVolume: NoiseVolume | null = null): ShaderError | null {
+    const volume = this.prepareNoiseVolume(noiseVolume, params, model).volume;
+    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null, undefined, null, volume, source);
+    const prim = model?.primitives[0];
+    const defines = (frameDefines: Defines): Defines => (prim ? this.variant(prim, frameDefines, null) : withDerivedDefines({ ...frameDefines, ALPHA_MODE: ALPHA_MODES.OPAQUE }));
+    let variant = defines(inputs.defines);
+    if (!variant.PROCEDURAL) variant = defines({ ...inputs.defines, BUMP_LAYER: true });
+    const p = this.programs.get(MESH_VS, MESH_FS, variant, inputs.chunks);
+    return p instanceof ShaderError ? p : null;
   }
 
   render(frame: Frame): FrameStats {
@@ -192,7 +214,7 @@ export class Renderer {
     const prepared = frame.scene?.prepare(params, frame.time, uniforms);
     const model = prepared ? prepared.model : frame.model;
     // The study's own scene (the water grid) has no AO maps.
-    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null), noise.volume);
+    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null), noise.volume, frame.userHeight ?? null);
     inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? floorError?.message ?? noise.error?.message ?? null;
     noise.volume?.bind();
     const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
@@ -298,7 +320,7 @@ export class Renderer {
     const key = `${inputs.definesKey}${ao ? '|ao' : ''}${prim.hasMeshMasks ? '|masks' : ''}${prim.deform ? `|${prim.deform.key}` : ''}`;
     const cached = this.chosen.get(prim);
     if (cached?.definesKey === key && cached.program) return cached.program;
-    const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao));
+    const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao), inputs.chunks);
     let program: Program | null;
     if (p instanceof ShaderError) {
       inputs.shaderError = p.message;

@@ -6,7 +6,8 @@
 //                                 negated with BUMP_INVERT (pits become ridges)
 //   bumpHeightAt(q, np, fp, t, volume, tileOffsets)
 //                                 h alone at another point q (a fresh value-only field,
-//                                 material/field-sample.glsl: exact, or from the fast noise volume)
+//                                 material/field-sample.glsl: exact, or from the fast noise volume;
+//                                 with USER_HEIGHT the live height function, bump/user-height.glsl)
 //   bumpedNormal(N, P, p, h, np, fp, t, strength, volume, tileOffsets)
 //                                 BUMP_METHOD_THESIS: the thesis' four screen-space neighbours
 //                                 p -/+ dFdx(p), p -/+ dFdy(p) (four more field evaluations);
@@ -22,6 +23,9 @@
 #include "material/field-sample.glsl"
 #include "bump/height.glsl"
 #include "bump/perturb.glsl"
+#ifdef USER_HEIGHT
+#include "bump/user-height.glsl"
+#endif
 
 float bumpThreshold(float threshold) {
 #ifdef BUMP_THRESHOLD
@@ -40,7 +44,11 @@ vec4 bumpHeight(vec4 fractalValue, float threshold) {
 }
 
 float bumpHeightAt(vec3 q, NoiseParams np, float footprint, float threshold, TILED_NOISE_PARAMS) {
+#ifdef USER_HEIGHT
+  return bumpHeight(vec4(userHeightValue(q, np, footprint), 0.0, 0.0, 0.0), threshold).x;
+#else
   return bumpHeight(fieldFractal(sampleNoiseFieldValue(q, np, footprint, volume, tileOffsets), BUMP_FRACTAL), threshold).x;
+#endif
 }
 
 vec3 bumpedNormal(vec3 N, vec3 P, vec3 p, vec4 height, NoiseParams np, float footprint, float threshold, float strength,

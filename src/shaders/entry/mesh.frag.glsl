@@ -15,7 +15,7 @@
 // Variant defines: HAS_UV0/1, HAS_TANGENTS, HAS_COLOR_0, HAS_VERTEX_AO (v_ao), HAS_*_MAP with *_UV (0|1), ALPHA_MODE
 // (ALPHA_MODE_OPAQUE, _MASK, _BLEND), DOUBLE_SIDED, MATERIAL_OVERRIDE, SHADING, TONEMAP,
 // UNLIT_FLAT, ENVIRONMENT, PROCEDURAL with the schema's procedural defines (src/params/procedural.ts,
-// studies.ts) and NOISE_GRADIENT. Enum defines are compared with their named constants
+// studies.ts), NOISE_GRADIENT and USER_HEIGHT (the live height function's source hash). Enum defines are compared with their named constants
 // (render/enum-defines.ts), never with digits.
 
 precision highp float;
@@ -363,7 +363,11 @@ void main() {
   LayerMasks masks = layerMasks(placed);
   applyMaterialLayers(s, field, materialLayers(), masks);
   float threshold = bumpThreshold(u_bumpThreshold);
+#ifdef USER_HEIGHT
+  vec4 heightSource = userHeightField(p, np, footprint); // the live height function (bump/user-height.glsl)
+#else
   vec4 heightSource = fieldFractal(field, BUMP_FRACTAL);
+#endif
   vec4 height = bumpHeight(heightSource, threshold);
 #ifdef BUMP_LAYER
   s.N = normalize(mix(s.N, bumpedNormal(s.N, v_worldPosition, p, height, np, footprint, threshold, u_bumpStrength, u_noiseVolume, u_noiseTileOffsets), masks.bump));
