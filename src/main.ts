@@ -21,6 +21,7 @@ import { PARAMS } from './params/schema';
 import { createActions } from './ui/actions';
 import { startUrlSync } from './ui/url-sync';
 import { installHideKey } from './ui/hide-key';
+import { installHeightEditorButton } from './ui/height-editor-button';
 import { watchPanelInsets } from './ui/view-insets';
 import type { FrameMonitor } from './ui/monitor';
 import { EmbedBridge, discoverParentOrigin } from './embed/bridge';
@@ -185,6 +186,7 @@ async function boot(): Promise<void> {
       document.documentElement.style.setProperty('--view-right', `${insets.right}px`);
     } });
     installHideKey([toolbarEl, panelRoot, document.getElementById('timeline')!], canvas);
+    installHeightEditorButton(document.getElementById('height-editor-button') as HTMLButtonElement, s);
     installDropZone(document.body, document.getElementById('drop-hint')!, (files) => void s.load(files).catch(() => {}));
   } else {
     toolbarEl.remove();
