@@ -1,7 +1,7 @@
 // Export / import of all settings as a JSON file. Pure (no DOM).
 //
 // A file is { format: "patina-settings", version: 1, params: { id: value, … }, model, camera,
-// preset }. Import is careful: anything that is not such a file, an unknown key, a value of the
+// preset, height } (height: the live height function's GLSL, or null; optional). Import is careful: anything that is not such a file, an unknown key, a value of the
 // wrong type, a model URL that is not http(s)/relative, or a file over 1 MB rejects the whole file
 // with a list of reasons (nothing is applied). Numbers outside their range are clamped and
 // reported. Parameters the file does not mention (an older file) take their defaults.
@@ -11,6 +11,7 @@ import { checkPartial } from './validate';
 import { PRESET_BY_ID } from './presets';
 import { checkCameraPose, type CameraPose } from './camera-pose';
 import { modelRefProblem } from '../model-url';
+import { checkHeightSource } from './height-source';
 
 export const SETTINGS_FORMAT = 'patina-settings';
 export const SETTINGS_VERSION = 1;
@@ -21,6 +22,8 @@ export interface Settings {
   model: string | null;
   camera: CameraPose | null;
   preset: string | null;
+  /** The live height function's source, or null for the built-in (older files: null). */
+  height?: string | null;
 }
 
 export type ParsedSettings =
@@ -30,13 +33,13 @@ export type ParsedSettings =
 export function serializeSettings(s: Settings): string {
   const params = Object.fromEntries(PARAMS.map((p) => [p.id, s.params[p.id]]));
   return `${JSON.stringify(
-    { format: SETTINGS_FORMAT, version: SETTINGS_VERSION, params, model: s.model, camera: s.camera, preset: s.preset },
+    { format: SETTINGS_FORMAT, version: SETTINGS_VERSION, params, model: s.model, camera: s.camera, preset: s.preset, height: s.height ?? null },
     null,
     2,
   )}\n`;
 }
 
-const TOP_KEYS = new Set(['format', 'version', 'params', 'model', 'camera', 'preset']);
+const TOP_KEYS = new Set(['format', 'version', 'params', 'model', 'camera', 'preset', 'height']);
 const isPlainObject = (v: unknown): v is Record<string, unknown> =>
   typeof v === 'object' && v !== null && !Array.isArray(v);
 
@@ -83,6 +86,13 @@ export function parseSettings(text: string): ParsedSettings {
     else preset = data.preset;
   }
 
+  let height: string | null = null;
+  if (data.height !== undefined && data.height !== null) {
+    const problems = checkHeightSource(data.height);
+    if (problems.length) errors.push(...problems.map((e) => `height, line ${e.line}: ${e.message}`));
+    else height = data.height as string;
+  }
+
   if (errors.length) return { ok: false, errors };
-  return { ok: true, settings: { params: { ...defaults(), ...checked.values }, model, camera, preset }, clamped };
+  return { ok: true, settings: { params: { ...defaults(), ...checked.values }, model, camera, preset, height }, clamped };
 }

@@ -31,7 +31,7 @@ export function createActions(session: Session, messages: Messages, settingsInpu
       messages.show('error', `Settings file "${name}" was not applied: ${shown.join('; ')}${more}.`, 'settings');
       return false;
     }
-    const { params, model, camera, preset } = parsed.settings;
+    const { params, model, camera, preset, height } = parsed.settings;
     session.store.set(params);
     session.setPreset(preset);
     if (model && model !== session.modelRef) {
@@ -42,7 +42,11 @@ export function createActions(session: Session, messages: Messages, settingsInpu
       }
     }
     if (camera) session.setCamera(camera);
-    if (parsed.clamped.length) {
+    const heightResult = await session.setHeight(height ?? null);
+    if (!heightResult.ok) {
+      const where = heightResult.errors.map((e) => `line ${e.line}: ${e.message}`).join('; ');
+      messages.show('warning', `Settings from "${name}" applied, but its height function does not compile (the last one stays): ${where}.`, 'settings');
+    } else if (parsed.clamped.length) {
       messages.show('warning', `Settings from "${name}" applied; out-of-range values were clamped: ${parsed.clamped.join(', ')}.`, 'settings');
     } else messages.show('info', `Settings from "${name}" applied.`, 'settings', { timeout: 6000 });
     return true;
@@ -83,7 +87,7 @@ export function createActions(session: Session, messages: Messages, settingsInpu
       }
     },
     exportSettings() {
-      const text = serializeSettings({ params: session.store.get(), model: session.modelRef, camera: session.camera(), preset: session.presetId });
+      const text = serializeSettings({ params: session.store.get(), model: session.modelRef, camera: session.camera(), preset: session.presetId, height: session.height });
       const name = session.fileName('json');
       download(new Blob([text], { type: 'application/json' }), name);
       messages.show('info', `Saved ${name}.`, 'settings', { timeout: 5000 });

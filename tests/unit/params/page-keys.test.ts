@@ -14,10 +14,10 @@ describe('page keys', () => {
 
   it('the derived lists equal the hand-kept lists they replaced', () => {
     // url.ts RESERVED_KEYS (plus waterRes, which the bench read without listing it).
-    expect([...RESERVED_KEYS].sort()).toEqual(['model', 'cam', 'preset', 'embed', 'controls', 'zoom', 'bg', 'allowOrigin', 'bench', 'w', 'h', 't', 'waterRes'].sort());
+    expect([...RESERVED_KEYS].sort()).toEqual(['model', 'cam', 'preset', 'embed', 'controls', 'zoom', 'bg', 'allowOrigin', 'bench', 'w', 'h', 't', 'waterRes', 'height'].sort());
     // session.ts EMBED_ONLY_KEYS.
     expect(EMBED_ONLY_KEYS).toEqual(['embed', 'controls', 'zoom', 'allowOrigin', 'bg']);
     // url.ts writeUrl's owned keys besides the parameter ids.
-    expect(WRITTEN_KEYS).toEqual(['model', 'cam', 'preset']);
+    expect(WRITTEN_KEYS).toEqual(['model', 'cam', 'preset', 'height']);
   });
 });

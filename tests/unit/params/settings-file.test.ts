@@ -14,11 +14,19 @@ describe('settings file', () => {
     const params = defaults();
     if (num.type === 'number') setValue(params, num.id, num.min);
     setValue(params, color.id, '#abcdef');
-    const settings = { params, model: 'models/vase.glb', camera: { yaw: 10, pitch: -20, distance: 4, target: [0.1, 0.2, 0.3] as [number, number, number], fovY: 45 }, preset: PRESETS[0].id };
+    const settings = { params, model: 'models/vase.glb', camera: { yaw: 10, pitch: -20, distance: 4, target: [0.1, 0.2, 0.3] as [number, number, number], fovY: 45 }, preset: PRESETS[0].id, height: 'float height(vec3 p) {\n  return fbm(p);\n}' };
     const text = serializeSettings(settings);
     expect(JSON.parse(text).params).toHaveProperty(PARAMS[PARAMS.length - 1].id);
     const back = parseSettings(text);
     expect(back).toEqual({ ok: true, settings, clamped: [] });
+  });
+
+  it('carries the height function; one that reaches out of its function rejects the file', () => {
+    expect(parseSettings(file()).ok && parseSettings(file()).settings.height).toBeNull();
+    const bad = parseSettings(file({ height: 'float height(vec3 p) {\n  return 0.0;\n}\nuniform float u_x;' }));
+    expect(bad.ok).toBe(false);
+    expect(!bad.ok && bad.errors.join()).toMatch(/height, line 4/);
+    expect(parseSettings(file({ height: 3 })).ok).toBe(false);
   });
 
   it('parameters the file does not mention take their defaults (older files)', () => {
