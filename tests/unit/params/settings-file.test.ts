@@ -22,7 +22,8 @@ describe('settings file', () => {
   });
 
   it('carries the height function; one that reaches out of its function rejects the file', () => {
-    expect(parseSettings(file()).ok && parseSettings(file()).settings.height).toBeNull();
+    const plain = parseSettings(file());
+    expect(plain.ok && plain.settings.height).toBeNull();
     const bad = parseSettings(file({ height: 'float height(vec3 p) {\n  return 0.0;\n}\nuniform float u_x;' }));
     expect(bad.ok).toBe(false);
     expect(!bad.ok && bad.errors.join()).toMatch(/height, line 4/);
