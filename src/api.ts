@@ -10,6 +10,7 @@ import type { BundledModel, Session } from './session';
 import { filesFromFileList, type InputFile } from './gltf/load';
 import type { CompareResult, Comparisons, SweepResult } from './compare/comparisons';
 import type { Inspection } from './inspect/inspection';
+import type { HeightResult } from './params/height-source';
 
 export type { BundledModel } from './session';
 
@@ -42,6 +43,10 @@ export interface PatinaApi {
   sweep(spec: string | null): Promise<SweepResult | null>;
   /** The pixel inspector: every value the shader computes at canvas CSS pixel (x, y), read back from the GPU, with the CPU mirror's beside it (README, "Pixel inspector"). */
   inspect(x: number, y: number): Promise<Inspection>;
+  /** Replaces the bump's fractal by the GLSL function `float height(vec3 p) { … }` (null: the built-in); resolves once drawn. */
+  setHeight(source: string | null): Promise<HeightResult>;
+  /** The live height function's source on screen, or null for the built-in. */
+  height(): string | null;
 }
 
 export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>, comparisons: () => Promise<Comparisons>): PatinaApi {
@@ -81,5 +86,7 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
       const { inspectAt } = await import('./inspect/inspect');
       return inspectAt(app, store.get(), x, y);
     },
+    setHeight: (source) => session.setHeight(source),
+    height: () => session.height,
   };
 }

@@ -21,6 +21,7 @@ import { PARAMS } from './params/schema';
 import { createActions } from './ui/actions';
 import { startUrlSync } from './ui/url-sync';
 import { installHideKey } from './ui/hide-key';
+import { installHeightEditorButton } from './ui/height-editor-button';
 import { watchPanelInsets } from './ui/view-insets';
 import type { FrameMonitor } from './ui/monitor';
 import { EmbedBridge, discoverParentOrigin } from './embed/bridge';
@@ -140,6 +141,10 @@ async function boot(): Promise<void> {
   session = s;
   s.setPreset(fromUrl.preset);
   for (const w of [...page.warnings, ...fromUrl.warnings]) messages.show('warning', w, undefined, { group: 'url' });
+  // ?height=: compiled before the first load, so the first frame already shows it.
+  const heightFromUrl = fromUrl.height === null ? null : s.setHeight(fromUrl.height).then((r) => {
+    if (!r.ok) messages.show('warning', `The height function in the link does not compile (the built-in height is used): ${r.errors.map((e) => `line ${e.line}: ${e.message}`).join('; ')}`, undefined, { group: 'url' });
+  });
 
   let toolbar: Toolbar | null = null;
   if (withUi) {
@@ -185,6 +190,7 @@ async function boot(): Promise<void> {
       document.documentElement.style.setProperty('--view-right', `${insets.right}px`);
     } });
     installHideKey([toolbarEl, panelRoot, document.getElementById('timeline')!], canvas);
+    installHeightEditorButton(document.getElementById('height-editor-button') as HTMLButtonElement, s);
     installDropZone(document.body, document.getElementById('drop-hint')!, (files) => void s.load(files).catch(() => {}));
   } else {
     toolbarEl.remove();
@@ -201,6 +207,7 @@ async function boot(): Promise<void> {
     .then(() => {
       // The first load frames the model (camera home); a camera from the link goes on top.
       if (fromUrl.camera) s.setCamera(fromUrl.camera);
+      return heightFromUrl ?? undefined;
     });
   // The split view and sweep sheets arrive as a lazy chunk, on the first call or a link that asks for one.
   let comparisons: Promise<Comparisons> | null = null;

@@ -52,6 +52,8 @@ export interface ExportContext {
   time: number;
   vertexAo: ModelVertexAo | null;
   noiseVolume: NoiseVolume | null;
+  /** The live height function's source (the bump bakes it), or null for the built-in height. */
+  userHeight: string | null;
 }
 
 export interface ExportedMaterial {
@@ -274,7 +276,7 @@ async function bake(ctx: ExportContext, baker: TextureBaker, members: Member[], 
       geometries.push(geometry);
       return { prim: m.gpu, geometry };
     });
-    const frame = { model: ctx.model, params: ctx.params, time: ctx.time, vertexAo: ctx.vertexAo, noiseVolume: ctx.noiseVolume };
+    const frame = { model: ctx.model, params: ctx.params, time: ctx.time, vertexAo: ctx.vertexAo, noiseVolume: ctx.noiseVolume, userHeight: ctx.userHeight };
     const error = await baker.drawSurface(() => ctx.renderer.bake(items, frame), { signal, onBand: (done, of) => onProgress(done / of) });
     if (error) throw error;
     return baker.finish(outputs.map((o) => o.frame), Math.max(4, Math.round(baker.size / 128)));

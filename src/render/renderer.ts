@@ -22,6 +22,7 @@ import { shadingReadsVertexAo, type ModelVertexAo, type VertexAoMap } from './ma
 import { bindNoiseVolumeUnit, type NoiseVolume } from './noise-volume/noise-volume';
 import { tileCellsFor } from './noise-volume/tiled-noise';
 import { drawLineSets } from './line-pass';
+import { userHeightChunks, userHeightDefines } from './user-height';
 
 export const MESH_VS = 'entry/mesh.vert.glsl';
 export const MESH_FS = 'entry/mesh.frag.glsl';
@@ -59,6 +60,8 @@ export interface Frame {
   vertexAo?: ModelVertexAo | null;
   /** The fast noise's tiled volume, read under noiseQuality = fast; absent or failed: the exact noise. */
   noiseVolume?: NoiseVolume | null;
+  /** The live height function's source (render/user-height.ts) in place of the bump's fractal; absent or null: the built-in. */
+  userHeight?: string | null;
   /** Clear to transparent black (bg=transparent embeds: the host page shows through). */
   transparent: boolean;
   width: number;
@@ -114,6 +117,8 @@ interface FrameInputs {
   noiseVolume: NoiseVolume | null;
   /** The model's pose (its moving primitives' matrices and textures), or null. */
   motion: ModelMotion | null;
+  /** Library chunks this frame's variants replace (the live height function), or undefined. */
+  chunks: Readonly<Record<string, string>> | undefined;
   /** Programs whose frame-wide uniforms are already set this frame. */
   uploaded: Set<Program>;
   shaderError: string | null;
@@ -171,8 +176,9 @@ export class Renderer {
     vertexAo: ModelVertexAo | null = null,
     noiseVolume: NoiseVolume | null = null,
     pass: MeshPass | null = null,
+    userHeight: string | null = null,
   ): FrameInputs {
-    const defines = { ...paramDefines(params), ...this.options.extraDefines, ...pass?.defines };
+    const defines = { ...paramDefines(params), ...this.options.extraDefines, ...userHeightDefines(userHeight), ...pass?.defines };
     // No maps (none, not built, or failed): the constant ambient term.
     if (!environment) defines.ENVIRONMENT = ENUM_CONSTANTS.ENVIRONMENT_NONE;
     // No volume (exact asked for, or its bake failed): the computed noise.
@@ -182,14 +188,30 @@ export class Renderer {
     const bounds = { center: b?.center ?? [0, 0, 0], radius: b && b.radius > 0 ? b.radius : 1 };
     const heightRange = model?.heightRange ?? [-1, 1];
     if (!shadingReadsVertexAo(params)) vertexAo = null;
-    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, noiseVolume, motion: model?.motion ?? null, uploaded: new Set(), shaderError: null, pass };
+    return { params, defines, uniforms, definesKey: variantKey('', '', defines), time, scene, environment, bounds, heightRange, vertexAo, noiseVolume, motion: model?.motion ?? null, chunks: userHeightChunks(userHeight), uploaded: new Set(), shaderError: null, pass };
   }
 
   /** Compiles every variant the model needs now, so the first frame does not stall later. */
-  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null, vertexAo: ModelVertexAo | null = null, noiseVolume: NoiseVolume | null = null): void {
+  warmUp(model: GpuModel, params: Readonly<Params>, environment: Environment | null = null, vertexAo: ModelVertexAo | null = null, noiseVolume: NoiseVolume | null = null, userHeight: string | null = null): void {
     const volume = this.prepareNoiseVolume(noiseVolume, params, model).volume;
-    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null, undefined, vertexAo, volume);
+    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null, undefined, vertexAo, volume, null, userHeight);
     for (const prim of model.primitives) this.programFor(prim, inputs);
+  }
+
+  /**
+   * Compiles the live height function `source` into the variant the model's first primitive
+   * draws now (with the bump forced on when no procedural layer is), so its errors are known
+   * before it replaces the height on screen. Null when it compiles.
+   */
+  checkUserHeight(source: string, model: GpuModel | null, params: Readonly<Params>, environment: Environment | null = null, noiseVolume: NoiseVolume | null = null): ShaderError | null {
+    const volume = this.prepareNoiseVolume(noiseVolume, params, model).volume;
+    const inputs = this.frameInputs(params, 0, null, model, environment?.prepare(params).ready ? environment : null, undefined, null, volume, null, source);
+    const prim = model?.primitives[0];
+    const defines = (frameDefines: Defines): Defines => (prim ? this.variant(prim, frameDefines, null) : withDerivedDefines({ ...frameDefines, ALPHA_MODE: ALPHA_MODES.OPAQUE }));
+    let variant = defines(inputs.defines);
+    if (!variant.PROCEDURAL) variant = defines({ ...inputs.defines, BUMP_LAYER: true });
+    const p = this.programs.get(MESH_VS, MESH_FS, variant, inputs.chunks);
+    return p instanceof ShaderError ? p : null;
   }
 
   render(frame: Frame, pass: MeshPass | null = null): FrameStats {
@@ -230,7 +252,7 @@ export class Renderer {
     this.clip(frame, true);
     const model = prepared ? prepared.model : frame.model;
     // The study's own scene (the water grid) has no AO maps.
-    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null), noise.volume, pass);
+    const inputs = this.frameInputs(params, frame.time, frame.scene, model, environment, uniforms, prepared ? null : (frame.vertexAo ?? null), noise.volume, pass, frame.userHeight ?? null);
     inputs.shaderError = prepared?.error?.message ?? lighting?.error?.message ?? floorError?.message ?? noise.error?.message ?? null;
     noise.volume?.bind();
     const stats: FrameStats = { drawCalls: 0, triangles: 0, shaderError: null };
@@ -294,18 +316,18 @@ export class Renderer {
    * the corner geometry the bake built for it (unindexed; a_bakeUv, a_sourceVertex). The caller
    * owns the framebuffer, viewport and clear. Returns the first compile error, or null.
    */
-  bake(items: readonly { prim: GpuPrimitive; geometry: { vao: WebGLVertexArrayObject; count: number } }[], frame: Pick<Frame, 'model' | 'params' | 'time' | 'vertexAo' | 'noiseVolume'>): ShaderError | null {
+  bake(items: readonly { prim: GpuPrimitive; geometry: { vao: WebGLVertexArrayObject; count: number } }[], frame: Pick<Frame, 'model' | 'params' | 'time' | 'vertexAo' | 'noiseVolume' | 'userHeight'>): ShaderError | null {
     const gl = this.gl;
     const noise = this.prepareNoiseVolume(frame.noiseVolume ?? null, frame.params, frame.model);
     if (noise.error) return noise.error;
-    const inputs = this.frameInputs(frame.params, frame.time, null, frame.model, null, undefined, frame.vertexAo ?? null, noise.volume);
+    const inputs = this.frameInputs(frame.params, frame.time, null, frame.model, null, undefined, frame.vertexAo ?? null, noise.volume, null, frame.userHeight ?? null);
     noise.volume?.bind();
     gl.disable(gl.DEPTH_TEST);
     gl.disable(gl.CULL_FACE);
     gl.disable(gl.BLEND);
     for (const { prim, geometry } of items) {
       const ao = inputs.vertexAo?.mapFor(prim) ?? null;
-      const program = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao, true));
+      const program = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao, true), inputs.chunks);
       if (program instanceof ShaderError) return program;
       gl.useProgram(program.handle);
       this.uploadFrameUniforms(program, inputs);
@@ -341,7 +363,7 @@ export class Renderer {
     const key = `${inputs.definesKey}${ao ? '|ao' : ''}${prim.hasMeshMasks ? '|masks' : ''}${prim.deform ? `|${prim.deform.key}` : ''}`;
     const cached = this.chosen.get(prim);
     if (cached?.definesKey === key && cached.program) return cached.program;
-    const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao));
+    const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao), inputs.chunks);
     let program: Program | null;
     if (p instanceof ShaderError) {
       inputs.shaderError = p.message;
