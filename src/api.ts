@@ -8,6 +8,8 @@ import type { CheckedPartial } from './params/validate';
 import type { CameraPose } from './params/camera-pose';
 import type { BundledModel, Session } from './session';
 import { filesFromFileList, type InputFile } from './gltf/load';
+import { centreFootprint, labSeries, type LabSeries } from './lab/series';
+import { LabLineState } from './lab/lab-line';
 
 export type { BundledModel } from './session';
 
@@ -34,9 +36,23 @@ export interface PatinaApi {
   time(seconds?: number): number;
   /** Where a vertex of a triangle primitive is drawn now (canvas CSS px) and its posed and rest positions; null if there is no such vertex. */
   locateVertex(primitive: number, vertex: number): ReturnType<App['locateVertex']>;
+  /**
+   * The noise lab's series (README, "Noise lab") for the current parameters along the lab's line
+   * (the one drawn in the lab, else through the model centre along x), whether the lab is open or not.
+   */
+  lab(): LabSeries;
 }
 
-export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>): PatinaApi {
+/** patina.lab(): the series at the animation clock, with the band-limit weights of a pixel at the camera's target. */
+export function currentLabSeries(app: App, store: ParamStore, session: Session, line: LabLineState): LabSeries {
+  const params = store.peek();
+  const cam = session.camera();
+  const bounds = app.modelBounds;
+  const footprint = centreFootprint(cam.distance, cam.fovY ?? 45, app.info().height, params, bounds?.radius ?? 1);
+  return labSeries(params, line.line, { time: app.time, footprint, bounds });
+}
+
+export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>, labLine = new LabLineState()): PatinaApi {
   return {
     ready,
     get: () => store.get(),
@@ -67,5 +83,6 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
       return app.time;
     },
     locateVertex: (primitive, vertex) => app.locateVertex(primitive, vertex),
+    lab: () => currentLabSeries(app, store, session, labLine),
   };
 }

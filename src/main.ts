@@ -27,6 +27,8 @@ import { EmbedBridge, discoverParentOrigin } from './embed/bridge';
 import { OriginPolicy, eventMessage } from './embed/protocol';
 import { installEmbedOverlay } from './embed/overlay';
 import { startBench } from './bench';
+import { LabLineState } from './lab/lab-line';
+import { installLabLauncher } from './lab/lab-launcher';
 
 declare global {
   interface Window {
@@ -198,7 +200,15 @@ async function boot(): Promise<void> {
       // The first load frames the model (camera home); a camera from the link goes on top.
       if (fromUrl.camera) s.setCamera(fromUrl.camera);
     });
-  window.patina = createApi(app, store, s, ready);
+  const labLine = new LabLineState();
+  window.patina = createApi(app, store, s, ready, labLine);
+  if (withUi) {
+    // The noise lab (a lazy chunk): the toolbar button, and ?lab=1.
+    installLabLauncher(
+      { app, session: s, line: labLine, button: document.getElementById('lab-toggle') as HTMLButtonElement, container: document.body },
+      page.lab,
+    );
+  }
   if (!page.embed) void ready.then(() => startUrlSync(s));
   if (window.parent !== window) {
     const bridge = new EmbedBridge(s, page.allowOrigins);

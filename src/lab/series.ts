@@ -185,6 +185,25 @@ export function centreFootprint(distance: number, fovYDegrees: number, heightDev
   return pixel * (p.noiseSpace === 'world' ? radius : 1) * p.noiseScale;
 }
 
+// ---- the line picker's keyboard moves ------------------------------------------------------
+
+/** The line turned by `angle` (radians, counter-clockwise) about its middle and moved by `offset` along its left normal, on the central plane. */
+export function transformLine(line: LabLine, angle: number, offset: number): LabLine {
+  const mx = (line.a[0] + line.b[0]) / 2;
+  const my = (line.a[1] + line.b[1]) / 2;
+  const dx = (line.b[0] - line.a[0]) / 2;
+  const dy = (line.b[1] - line.a[1]) / 2;
+  const c = Math.cos(angle);
+  const s = Math.sin(angle);
+  const rx = dx * c - dy * s;
+  const ry = dx * s + dy * c;
+  const len = Math.hypot(rx, ry) || 1;
+  const nx = (-ry / len) * offset;
+  const ny = (rx / len) * offset;
+  const z = line.a[2];
+  return { a: [mx - rx + nx, my - ry + ny, z], b: [mx + rx + nx, my + ry + ny, z] };
+}
+
 // ---- Figure 1: 1D lattice noise, value and gradient, with a switchable fade ------------------
 
 export type FadeKind = 'linear' | 'smoothstep' | 'quintic';

@@ -25,6 +25,9 @@ export const PAGE_KEYS = [
   { key: 'h', meaning: 'benchmark canvas height' },
   { key: 'waterRes', meaning: 'benchmark water grid resolution' },
   { key: 't', meaning: 'animation clock frozen at this many seconds' },
+  { key: 'lab', meaning: 'lab=1: open the noise lab panel' },
+  { key: 'tour', meaning: 'tour=<chapter>: a guided tour of a thesis chapter (1, 2, 3)' },
+  { key: 'step', meaning: 'step=<n>: the step of the tour, from 1' },
 ] as const satisfies readonly PageKey[];
 
 export type PageKeyName = (typeof PAGE_KEYS)[number]['key'];

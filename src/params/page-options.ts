@@ -15,6 +15,8 @@ export interface PageOptions {
   time: number | null;
   /** `allowOrigin=a,b`: origins the postMessage API accepts (empty = the embedding parent's). */
   allowOrigins: string[];
+  /** `lab=1`: the noise lab panel opens at boot. */
+  lab: boolean;
   warnings: string[];
 }
 
@@ -33,6 +35,7 @@ export function readPageOptions(search: URLSearchParams): PageOptions {
     transparent: search.get('bg') === 'transparent',
     time: readTime(search.get('t'), warnings),
     allowOrigins,
+    lab: search.get('lab') === '1',
     warnings,
   };
 }

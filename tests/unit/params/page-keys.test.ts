@@ -14,7 +14,7 @@ describe('page keys', () => {
 
   it('the derived lists equal the hand-kept lists they replaced', () => {
     // url.ts RESERVED_KEYS (plus waterRes, which the bench read without listing it).
-    expect([...RESERVED_KEYS].sort()).toEqual(['model', 'cam', 'preset', 'embed', 'controls', 'zoom', 'bg', 'allowOrigin', 'bench', 'w', 'h', 't', 'waterRes'].sort());
+    expect([...RESERVED_KEYS].sort()).toEqual(['model', 'cam', 'preset', 'embed', 'controls', 'zoom', 'bg', 'allowOrigin', 'bench', 'w', 'h', 't', 'waterRes', 'lab', 'tour', 'step'].sort());
     // session.ts EMBED_ONLY_KEYS.
     expect(EMBED_ONLY_KEYS).toEqual(['embed', 'controls', 'zoom', 'allowOrigin', 'bg']);
     // url.ts writeUrl's owned keys besides the parameter ids.

@@ -1,0 +1,431 @@
+// The noise lab panel (thesis Figures 1–3, 17–19 in 1D), a lazy chunk: live plots of the current
+// Noise parameters along the lab's line, drawn with canvas 2D from the CPU mirror (series.ts,
+// math/noise.ts). It listens to the parameter store, the camera (the band-limit footprint) and the
+// line; it never touches GL.
+//
+// The line: no CPU ray cast exists, so the line is picked on a map of the fBm over the model's
+// central xy plane (normalised model space, z = 0): the default runs through the model centre
+// along x; drag on the map to draw another, or focus it and turn it with ←/→ and move it with ↑/↓.
+// The band-limit weights are those of a pixel at the camera's target (centreFootprint).
+
+import type { LabHost } from './lab-launcher';
+import { currentLabSeries } from '../api';
+import { DEFAULT_LAB_LINE, transformLine, fractalOptions, gradientNoise1D, latticeGradient, latticeValue, noiseSpacePoint, octaveTerms, valueNoise1D, type FadeKind, type LabLine, type LabSeries } from './series';
+import { fbm, seedLattice, type Vec3Tuple } from '../math/noise';
+import { LAB_COLORS, drawPlot, drawTile, prepareCanvas, type Series } from './plot';
+import { THESIS_FIG3_CAPTION, THESIS_FIG3_CODE, variantSource } from './fig3-source';
+
+const MAP_SIZE = 128; // line picker tile, texels (= CSS px)
+const OCTAVE_TILE = 40; // one octave's 2D tile, texels
+const ROW_HEIGHT = 40;
+const PLOT_HEIGHT = 64;
+const ROTATE_STEP = (5 * Math.PI) / 180;
+const MOVE_STEP = 0.05;
+
+const FADES: readonly { value: FadeKind; label: string }[] = [
+  { value: 'linear', label: 'Linear  t' },
+  { value: 'smoothstep', label: 'Smoothstep  3t² − 2t³ (Perlin 1985)' },
+  { value: 'quintic', label: 'Quintic  6t⁵ − 15t⁴ + 10t³ (Perlin 2002, what cnoise uses)' },
+];
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLElementTagNameMap[K]> & Record<string, unknown> = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(props)) {
+    if (k.startsWith('aria-') || k === 'role' || k === 'tabindex' || k.startsWith('data-')) e.setAttribute(k, String(v));
+    else (e as unknown as Record<string, unknown>)[k] = v;
+  }
+  e.append(...children);
+  return e;
+}
+
+const fmt = (v: number, digits = 3): string => String(Number(v.toFixed(digits)));
+const fmtPoint = (p: Vec3Tuple): string => `(${p.map((v) => fmt(v, 2)).join(', ')})`;
+
+export class NoiseLabPanel {
+  readonly root: HTMLElement;
+  private fade: FadeKind = 'quintic';
+  private frame = 0;
+  private disposers: (() => void)[] = [];
+  private map!: HTMLCanvasElement;
+  private lineText!: HTMLElement;
+  private fig1!: { value: HTMLCanvasElement; gradient: HTMLCanvasElement; caption: HTMLElement };
+  private octaveList!: HTMLElement;
+  private sums!: { fbm: HTMLCanvasElement; turbulence: HTMLCanvasElement; marble: HTMLCanvasElement; caption: HTMLElement };
+  private bump!: { plot: HTMLCanvasElement; caption: HTMLElement };
+  private fig3!: { patina: HTMLElement; note: HTMLElement };
+  private drag: { a: Vec3Tuple } | null = null;
+
+  constructor(
+    private host: LabHost,
+    private onClose: () => void,
+  ) {
+    this.root = this.build();
+    host.container.append(this.root);
+    // Sit under the toolbar, however many lines it wraps to.
+    const toolbar = document.getElementById('toolbar');
+    if (toolbar) {
+      const place = (): void => void (this.root.style.top = `${Math.round(toolbar.getBoundingClientRect().bottom + 8)}px`);
+      const watch = new ResizeObserver(place);
+      watch.observe(toolbar);
+      this.disposers.push(() => watch.disconnect());
+      place();
+    }
+    this.disposers.push(
+      host.session.on((e) => {
+        if (e.type === 'params' || e.type === 'camera' || e.type === 'model') this.schedule();
+      }),
+      host.line.subscribe(() => this.schedule()),
+    );
+    const resize = new ResizeObserver(() => this.schedule());
+    resize.observe(this.root);
+    this.disposers.push(() => resize.disconnect());
+    this.render();
+  }
+
+  focus(): void {
+    this.root.querySelector<HTMLElement>('.lab-close')?.focus();
+  }
+
+  dispose(): void {
+    cancelAnimationFrame(this.frame);
+    for (const d of this.disposers) d();
+    this.root.remove();
+  }
+
+  private schedule(): void {
+    if (this.frame) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
+      this.render();
+    });
+  }
+
+  // ---- DOM ---------------------------------------------------------------------------------
+
+  private build(): HTMLElement {
+    const close = el('button', { type: 'button', className: 'lab-close', 'aria-label': 'Close the noise lab', title: 'Close the noise lab' }, '×');
+    close.addEventListener('click', () => this.onClose());
+
+    this.map = el('canvas', {
+      className: 'lab-map', tabindex: 0, role: 'img',
+      'aria-label': 'Sample line on a map of the fBm over the model’s central plane. Drag to draw a line; with focus, ←/→ turn it and ↑/↓ move it.',
+    });
+    this.installLinePicker(this.map);
+    const reset = el('button', { type: 'button' }, 'Reset line');
+    reset.addEventListener('click', () => this.host.line.set(null));
+    this.lineText = el('p', { className: 'lab-note', 'aria-live': 'polite' });
+
+    const fadeSelect = el('select', { id: 'lab-fade', 'aria-describedby': 'lab-fig1-caption' });
+    for (const f of FADES) fadeSelect.add(new Option(f.label, f.value, false, f.value === this.fade));
+    fadeSelect.addEventListener('change', () => {
+      this.fade = fadeSelect.value as FadeKind;
+      this.schedule();
+    });
+    this.fig1 = {
+      value: el('canvas', { role: 'img', 'aria-label': 'Value noise in 1D: random lattice values and their interpolation' }),
+      gradient: el('canvas', { role: 'img', 'aria-label': 'Gradient noise in 1D: random lattice slopes and their interpolation' }),
+      caption: el('p', { className: 'lab-note', id: 'lab-fig1-caption' }),
+    };
+
+    this.octaveList = el('ol', { className: 'lab-octaves', 'aria-label': 'The octave stack' });
+    this.sums = {
+      fbm: el('canvas', { role: 'img', 'aria-label': 'fBm: the running sum of the octaves' }),
+      turbulence: el('canvas', { role: 'img', 'aria-label': 'Turbulence: the sum of the octaves’ absolute values' }),
+      marble: el('canvas', { role: 'img', 'aria-label': 'Marble: |sin(k·axis + s·fBm)|' }),
+      caption: el('p', { className: 'lab-note', 'aria-live': 'polite' }),
+    };
+    this.bump = {
+      plot: el('canvas', { role: 'img', 'aria-label': 'The bump height: the fractal, the threshold line and the valleys below it that stay bumped' }),
+      caption: el('p', { className: 'lab-note', 'aria-live': 'polite' }),
+    };
+    const thesis = el('pre', { className: 'lab-code', tabindex: 0, 'aria-label': 'Thesis Figure 3, the listing as printed' }, el('code', {}, THESIS_FIG3_CODE));
+    this.fig3 = {
+      patina: el('pre', { className: 'lab-code', tabindex: 0, 'aria-label': 'The GLSL Patina compiles for the current variant' }),
+      note: el('p', { className: 'lab-note' }),
+    };
+
+    const section = (title: string, ...content: (Node | string)[]): HTMLElement => el('section', { className: 'lab-section' }, el('h3', {}, title), ...content);
+    return el(
+      'section',
+      { id: 'lab-panel', className: 'lab-panel', role: 'region', 'aria-labelledby': 'lab-title' },
+      el('div', { className: 'lab-head' }, el('h2', { id: 'lab-title' }, 'Noise lab'), close),
+      section(
+        'Sample line',
+        el('div', { className: 'lab-row' }, this.map, el('div', {}, this.lineText, reset)),
+      ),
+      section(
+        'Figure 1 — lattice noise in 1D',
+        el('label', { className: 'lab-field' }, el('span', {}, 'Fade curve'), fadeSelect),
+        el('p', { className: 'lab-plot-title' }, 'Value noise: a random value per lattice point, interpolated'),
+        this.fig1.value,
+        el('p', { className: 'lab-plot-title' }, 'Gradient noise (Perlin’s): a random slope per lattice point, 0 at each'),
+        this.fig1.gradient,
+        this.fig1.caption,
+      ),
+      section(
+        'Figure 2 — the octave stack',
+        el('p', { className: 'lab-note' }, 'Each row is a_i · n(f_i · x) along the line, with a 2D tile of the octave over the model’s central plane. Octaves that band-limiting removes at a pixel in the middle of the model are greyed by their weight.'),
+        this.octaveList,
+        el('p', { className: 'lab-plot-title' }, 'fBm = Σ a_i · n(f_i · x) (dashed: band-limited at that pixel)'),
+        this.sums.fbm,
+        el('p', { className: 'lab-plot-title' }, 'Turbulence = Σ |a_i · n(f_i · x)|: the fold makes creases at every zero'),
+        this.sums.turbulence,
+        el('p', { className: 'lab-plot-title' }, 'Marble = |sin(k·axis + s·fBm)|'),
+        this.sums.marble,
+        this.sums.caption,
+      ),
+      section(
+        'Bump threshold (Figures 17–19 in 1D)',
+        this.bump.plot,
+        this.bump.caption,
+      ),
+      section(
+        'Figure 3 — the thesis’ loop and Patina’s',
+        el('p', { className: 'lab-plot-title' }, 'Thesis (verbatim)'),
+        thesis,
+        el('p', { className: 'lab-note', lang: 'pt' }, THESIS_FIG3_CAPTION.pt),
+        el('p', { className: 'lab-note' }, THESIS_FIG3_CAPTION.en),
+        el('p', { className: 'lab-plot-title' }, 'Patina, as compiled for these parameters (uniform values inline)'),
+        this.fig3.patina,
+        this.fig3.note,
+      ),
+    );
+  }
+
+  // ---- the line picker ---------------------------------------------------------------------
+
+  /** Map pixel (CSS) → normalised model space on the central plane (x right, y up, z = 0). */
+  private mapPoint(e: PointerEvent): Vec3Tuple {
+    const r = this.map.getBoundingClientRect();
+    const x = ((e.clientX - r.left) / r.width) * 2 - 1;
+    const y = 1 - ((e.clientY - r.top) / r.height) * 2;
+    return [Math.max(-1, Math.min(1, x)), Math.max(-1, Math.min(1, y)), 0];
+  }
+
+  private installLinePicker(map: HTMLCanvasElement): void {
+    map.addEventListener('pointerdown', (e) => {
+      map.setPointerCapture(e.pointerId);
+      this.drag = { a: this.mapPoint(e) };
+    });
+    map.addEventListener('pointermove', (e) => {
+      if (!this.drag) return;
+      this.drawMapLine({ a: this.drag.a, b: this.mapPoint(e) });
+    });
+    const finish = (e: PointerEvent): void => {
+      if (!this.drag) return;
+      const b = this.mapPoint(e);
+      const a = this.drag.a;
+      this.drag = null;
+      if (Math.hypot(b[0] - a[0], b[1] - a[1]) > 0.05) this.host.line.set({ a, b });
+      else this.schedule();
+    };
+    map.addEventListener('pointerup', finish);
+    map.addEventListener('pointercancel', () => {
+      this.drag = null;
+      this.schedule();
+    });
+    map.addEventListener('keydown', (e) => {
+      const turn = e.key === 'ArrowLeft' ? ROTATE_STEP : e.key === 'ArrowRight' ? -ROTATE_STEP : 0;
+      const move = e.key === 'ArrowUp' ? MOVE_STEP : e.key === 'ArrowDown' ? -MOVE_STEP : 0;
+      if (!turn && !move) return;
+      e.preventDefault();
+      this.host.line.set(transformLine(this.host.line.line, turn, move));
+    });
+  }
+
+  // ---- drawing -----------------------------------------------------------------------------
+
+  private render(): void {
+    const params = this.host.session.store.peek();
+    const s = currentLabSeries(this.host.app, this.host.session.store, this.host.session, this.host.line);
+    const width = Math.max(160, Math.floor((this.root.clientWidth || 400) - 28));
+    this.renderLine(s);
+    this.renderFig1(s, width, params.noiseSeed);
+    this.renderOctaves(s, width);
+    this.renderSums(s, width);
+    this.renderBump(s, width, params);
+    this.renderFig3(params);
+  }
+
+  private mapTile(): ((u: number, v: number) => number) {
+    const params = this.host.session.store.peek();
+    const o = fractalOptions(params);
+    const bounds = this.host.app.modelBounds;
+    return (u, v) => {
+      const p = noiseSpacePoint([u * 2 - 1, v * 2 - 1, 0], params, this.host.app.time, bounds);
+      return fbm(p[0], p[1], p[2], o);
+    };
+  }
+
+  private mapImage: ImageData | null = null;
+  private mapKey = '';
+
+  private renderLine(s: LabSeries): void {
+    const params = this.host.session.store.peek();
+    const key = JSON.stringify([fractalOptions(params), params.noiseSpace, params.noiseScale, params.noiseOffset, params.noiseFlow, this.host.app.time]);
+    this.map.width = MAP_SIZE;
+    this.map.height = MAP_SIZE;
+    const ctx = this.map.getContext('2d');
+    if (!ctx) return;
+    if (key !== this.mapKey || !this.mapImage) {
+      drawTile(ctx, MAP_SIZE, -0.6, 0.6, this.mapTile());
+      this.mapImage = ctx.getImageData(0, 0, MAP_SIZE, MAP_SIZE);
+      this.mapKey = key;
+    }
+    this.drawMapLine(this.host.line.line);
+    const line = this.host.line.line;
+    const isDefault = line === DEFAULT_LAB_LINE;
+    this.lineText.textContent =
+      `${isDefault ? 'Through the model centre along x' : 'Drawn'}: model space ${fmtPoint(line.a)} → ${fmtPoint(line.b)}; ` +
+      `${fmt(s.x[s.x.length - 1], 2)} noise units, ${s.x.length} samples. ` +
+      `Pixel in noise space at the model centre: ${s.footprint > 0 ? fmt(s.footprint, 4) : 'band-limiting off'}.`;
+  }
+
+  private drawMapLine(line: LabLine): void {
+    const ctx = this.map.getContext('2d');
+    if (!ctx || !this.mapImage) return;
+    ctx.putImageData(this.mapImage, 0, 0);
+    const P = (q: Vec3Tuple): [number, number] => [((q[0] + 1) / 2) * MAP_SIZE, ((1 - q[1]) / 2) * MAP_SIZE];
+    const [ax, ay] = P(line.a);
+    const [bx, by] = P(line.b);
+    ctx.strokeStyle = LAB_COLORS.accent;
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.moveTo(ax, ay);
+    ctx.lineTo(bx, by);
+    ctx.stroke();
+    ctx.fillStyle = LAB_COLORS.accent;
+    ctx.beginPath();
+    ctx.arc(ax, ay, 3, 0, Math.PI * 2);
+    ctx.fill();
+  }
+
+  private renderFig1(s: LabSeries, width: number, seed: number): void {
+    const f0 = s.frequencies[0] ?? 1;
+    const cells = Math.max(1, f0 * (s.x[s.x.length - 1] || 1));
+    const u = s.x.map((_, j) => (j / (s.x.length - 1)) * cells);
+    const shift = seedLattice(seed).shift[0];
+    const lattice = Array.from({ length: Math.floor(cells) + 1 }, (_, i) => i);
+    const draw = (canvas: HTMLCanvasElement, values: number[], points: { x: number; y: number; slope?: number; color: string }[], y: [number, number]) => {
+      const ctx = prepareCanvas(canvas, width, PLOT_HEIGHT);
+      if (ctx) drawPlot(ctx, width, PLOT_HEIGHT, { x: u, series: [{ values, color: LAB_COLORS.accent }], points, grid: lattice, y });
+    };
+    draw(
+      this.fig1.value,
+      u.map((x) => valueNoise1D(x, this.fade, shift)),
+      lattice.map((i) => ({ x: i, y: latticeValue(i, shift), color: LAB_COLORS.blue })),
+      [-0.05, 1.05],
+    );
+    draw(
+      this.fig1.gradient,
+      u.map((x) => gradientNoise1D(x, this.fade, shift)),
+      lattice.map((i) => ({ x: i, y: 0, slope: 2 * latticeGradient(i, shift), color: LAB_COLORS.blue })),
+      [-1.1, 1.1],
+    );
+    this.fig1.caption.textContent =
+      `${fmt(cells, 1)} lattice cells of the first octave (frequency ${fmt(f0)}) along the line. ` +
+      (this.fade === 'linear'
+        ? 'Linear interpolation leaves a kink at every lattice point.'
+        : 'The fade is flat at both ends of a cell, so the curve joins smoothly at every lattice point.');
+  }
+
+  private renderOctaves(s: LabSeries, width: number): void {
+    const params = this.host.session.store.peek();
+    const o = fractalOptions(params);
+    const bounds = this.host.app.modelBounds;
+    const time = this.host.app.time;
+    const rows = [...this.octaveList.children] as HTMLElement[];
+    while (rows.length > s.octaves.length) rows.pop()!.remove();
+    const plotWidth = Math.max(80, width - OCTAVE_TILE - 8);
+    const range = Math.max(0.05, ...s.amplitudes.map((a) => a * 1.05));
+    s.octaves.forEach((values, i) => {
+      let row = rows[i];
+      if (!row) {
+        row = el(
+          'li',
+          { className: 'lab-octave' },
+          el('span', { className: 'lab-octave-label' }),
+          el('div', { className: 'lab-row' }, el('canvas', { className: 'lab-octave-plot', role: 'img' }), el('canvas', { className: 'lab-octave-tile', role: 'img' })),
+        );
+        this.octaveList.append(row);
+      }
+      const w = s.weights[i];
+      row.style.opacity = String(0.3 + 0.7 * w);
+      row.classList.toggle('lab-removed', w < 1);
+      const label = `Octave ${i + 1}: f = ${fmt(s.frequencies[i])}, a = ${fmt(s.amplitudes[i])}` +
+        (w < 1 ? ` — band-limit weight ${fmt(w, 2)}${w === 0 ? ' (removed at this pixel)' : ''}` : '');
+      row.querySelector('.lab-octave-label')!.textContent = label;
+      const [plot, tile] = row.querySelectorAll('canvas');
+      plot.setAttribute('aria-label', `${label}, along the line`);
+      tile.setAttribute('aria-label', `${label}, 2D tile over the model’s central plane`);
+      const ctx = prepareCanvas(plot, plotWidth, ROW_HEIGHT);
+      if (ctx) drawPlot(ctx, plotWidth, ROW_HEIGHT, { x: s.x, series: [{ values, color: w < 1 ? LAB_COLORS.text : LAB_COLORS.blue }], y: [-range, range], labels: false });
+      tile.width = OCTAVE_TILE;
+      tile.height = OCTAVE_TILE;
+      const tctx = tile.getContext('2d');
+      const a = s.amplitudes[i];
+      if (tctx)
+        drawTile(tctx, OCTAVE_TILE, -a, a, (u, v) => {
+          const p = noiseSpacePoint([u * 2 - 1, v * 2 - 1, 0], params, time, bounds);
+          return octaveTerms(p[0], p[1], p[2], o)[i] ?? 0;
+        });
+    });
+  }
+
+  private renderSums(s: LabSeries, width: number): void {
+    const plot = (canvas: HTMLCanvasElement, series: Series[], y?: [number, number]) => {
+      const ctx = prepareCanvas(canvas, width, PLOT_HEIGHT);
+      if (ctx) drawPlot(ctx, width, PLOT_HEIGHT, { x: s.x, series, y });
+    };
+    const limited = s.x.map((_, j) => s.octaves.reduce((sum, row, i) => sum + s.weights[i] * row[j], 0));
+    plot(this.sums.fbm, [
+      { values: s.fbm, color: LAB_COLORS.accent },
+      ...(s.weights.some((w) => w < 1) ? [{ values: limited, color: LAB_COLORS.text, dash: [4, 3] }] : []),
+    ]);
+    plot(this.sums.turbulence, [{ values: s.turbulence, color: LAB_COLORS.green }]);
+    plot(this.sums.marble, [{ values: s.marble, color: LAB_COLORS.pink }], [0, 1]);
+    const range = (v: number[]) => `${fmt(Math.min(...v), 2)} … ${fmt(Math.max(...v), 2)}`;
+    const kept = s.weights.filter((w) => w > 0).length;
+    this.sums.caption.textContent =
+      `Along the line: fBm ${range(s.fbm)}, turbulence ${range(s.turbulence)}, marble ${range(s.marble)}. ` +
+      `Band-limiting keeps ${kept} of ${s.weights.length} octaves at a pixel in the middle of the model.`;
+  }
+
+  private renderBump(s: LabSeries, width: number, params: ReturnType<LabHost['session']['store']['peek']>): void {
+    const f = params.bumpFractal === 'fbm' ? s.fbm : params.bumpFractal === 'marble' ? s.marble : s.turbulence;
+    const t = params.bumpThreshold;
+    const on = params.bumpThresholdOn;
+    const ctx = prepareCanvas(this.bump.plot, width, PLOT_HEIGHT + 16);
+    if (ctx)
+      drawPlot(ctx, width, PLOT_HEIGHT + 16, {
+        x: s.x,
+        series: [
+          { values: f, color: LAB_COLORS.text, width: 1 },
+          { values: s.height, color: LAB_COLORS.accent, width: 2 },
+        ],
+        levels: on ? [{ y: t, color: LAB_COLORS.accent, dash: [4, 3], label: `threshold ${fmt(t)}` }] : [],
+        below: on ? { values: f, level: t, color: LAB_COLORS.shade } : undefined,
+      });
+    const below = f.filter((v) => on && v < t).length;
+    this.bump.caption.textContent = on
+      ? `h = min(${fmt(t)}, ${params.bumpFractal}): the bump keeps only the shaded valleys below the threshold, ${Math.round((100 * below) / f.length)} % of the line${params.bumpOn ? '' : ' (the bump is off)'}.`
+      : `No threshold: h = ${params.bumpFractal} everywhere, so every point is perturbed (the thesis' "polluted" look)${params.bumpOn ? '' : ' (the bump is off)'}.`;
+  }
+
+  private fig3Key = '';
+
+  private renderFig3(params: ReturnType<LabHost['session']['store']['peek']>): void {
+    const key = JSON.stringify(params);
+    if (key === this.fig3Key) return;
+    this.fig3Key = key;
+    try {
+      const v = variantSource(params);
+      this.fig3.patina.replaceChildren(el('code', {}, `// entry/mesh.frag.glsl main()\n${v.callSite}\n\n${v.functions}`));
+      this.fig3.note.textContent =
+        (v.compiled ? '' : 'No layer reads the noise now, so no program compiles it: this is what a layer would compile. ') +
+        'cnoise is glsl-noise’s classic 3D Perlin noise (noise/perlin.glsl). Patina’s loop is the thesis’ with the sum of the values (fBm) beside the sum of their absolute values (turbulence), a band-limit weight and a seed’s lattice.';
+    } catch (e) {
+      this.fig3.patina.replaceChildren(el('code', {}, `(the shader source could not be assembled: ${e instanceof Error ? e.message : String(e)})`));
+    }
+  }
+}
