@@ -29,6 +29,7 @@ import { installEmbedOverlay } from './embed/overlay';
 import { startBench } from './bench';
 import { LabLineState } from './lab/lab-line';
 import { installLabLauncher } from './lab/lab-launcher';
+import { installTourLauncher } from './tours/tour-launcher';
 
 declare global {
   interface Window {
@@ -207,6 +208,17 @@ async function boot(): Promise<void> {
     installLabLauncher(
       { app, session: s, line: labLine, button: document.getElementById('lab-toggle') as HTMLButtonElement, container: document.body },
       page.lab,
+    );
+    // Guided tours (a lazy chunk): the toolbar button, and ?tour=<chapter>&step=<n>.
+    installTourLauncher(
+      {
+        session: s,
+        button: document.getElementById('tour-open') as HTMLButtonElement,
+        container: document.body,
+        warn: (text) => messages.show('warning', text, undefined, { group: 'url' }),
+      },
+      url.searchParams,
+      ready,
     );
   }
   if (!page.embed) void ready.then(() => startUrlSync(s));
