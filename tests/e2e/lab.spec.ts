@@ -2,8 +2,8 @@
 // sample points the page reports), the panel's toggle and keyboard line controls, and axe.
 
 import { expect, test, type Page } from '@playwright/test';
-import AxeBuilder from '@axe-core/playwright';
 import { boot, collectErrors, waitIdle } from './util';
+import { seriousViolationsIn } from './axe-util';
 import { fbm, turbulence, type FractalOptions } from '../../src/math/noise';
 
 type Series = { x: number[]; octaves: number[][]; fbm: number[]; turbulence: number[]; points: [number, number, number][] };
@@ -112,9 +112,5 @@ test('?lab=1 opens the lab; axe finds no serious violation in it', async ({ page
   await expect(page.locator('#lab-panel')).toBeVisible();
   await expect(page.locator('#lab-panel .lab-octave').first()).toBeVisible();
   await waitIdle(page);
-  const results = await new AxeBuilder({ page }).include('#lab-panel').include('#toolbar').analyze();
-  const serious = results.violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map((v) => `${v.impact} ${v.id}: ${v.help} — ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
-  expect(serious).toEqual([]);
+  expect(await seriousViolationsIn(page, '#lab-panel', '#toolbar')).toEqual([]);
 });

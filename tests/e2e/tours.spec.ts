@@ -3,8 +3,8 @@
 // step links move in the page; keyboard and axe.
 
 import { expect, test } from '@playwright/test';
-import AxeBuilder from '@axe-core/playwright';
 import { boot, collectErrors, waitIdle } from './util';
+import { seriousViolationsIn } from './axe-util';
 
 test('a tour step link sets its preset and the check turns ✓ when the threshold is lowered', async ({ page }) => {
   const errors = collectErrors(page);
@@ -78,11 +78,7 @@ test('the Tours button lists the tours; axe finds no serious violation in the to
   await expect(panel.locator('.tour-step-title')).toHaveText('Octaves: detail on detail');
   await expect(page.locator('#preset-select')).toHaveValue('marble-vase');
   await waitIdle(page);
-  const results = await new AxeBuilder({ page }).include('#tour-panel').include('#toolbar').analyze();
-  const serious = results.violations
-    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
-    .map((v) => `${v.impact} ${v.id}: ${v.help} — ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(' | ')}`);
-  expect(serious).toEqual([]);
+  expect(await seriousViolationsIn(page, '#tour-panel', '#toolbar')).toEqual([]);
   await panel.getByRole('button', { name: 'Close the tour' }).click();
   await expect(panel).toHaveCount(0);
   await expect(button).toHaveAttribute('aria-pressed', 'false');

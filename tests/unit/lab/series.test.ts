@@ -8,6 +8,7 @@ import { defaults, type Params } from '../../../src/params/schema';
 import {
   DEFAULT_LAB_LINE,
   centreFootprint,
+  transformLine,
   fadeCurve,
   fractalOptions,
   gradientNoise1D,
@@ -113,5 +114,17 @@ describe('Figure 1: 1D lattice noise', () => {
     // deterministic, and not constant
     const samples = Array.from({ length: 20 }, (_, i) => valueNoise1D(i + 0.37, 'linear'));
     expect(new Set(samples.map((s) => s.toFixed(6))).size).toBeGreaterThan(10);
+  });
+});
+
+describe('transformLine (the line picker keys)', () => {
+  it('turns the line about its middle, keeping its length, and moves it along its normal', () => {
+    const turned = transformLine(DEFAULT_LAB_LINE, Math.PI / 2, 0);
+    expect(turned.a[0]).toBeCloseTo(0, 12);
+    expect(turned.a[1]).toBeCloseTo(-1, 12);
+    expect(turned.b[1]).toBeCloseTo(1, 12);
+    const moved = transformLine(DEFAULT_LAB_LINE, 0, 0.25);
+    expect(moved.a).toEqual([-1, 0.25, 0]);
+    expect(moved.b).toEqual([1, 0.25, 0]);
   });
 });
