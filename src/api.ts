@@ -8,7 +8,7 @@ import type { CheckedPartial } from './params/validate';
 import type { CameraPose } from './params/camera-pose';
 import type { BundledModel, Session } from './session';
 import { filesFromFileList, type InputFile } from './gltf/load';
-import { centreFootprint, labSeries, type LabSeries } from './lab/series';
+import type { LabSeries } from './lab/series';
 import { LabLineState } from './lab/lab-line';
 
 export type { BundledModel } from './session';
@@ -38,23 +38,18 @@ export interface PatinaApi {
   locateVertex(primitive: number, vertex: number): ReturnType<App['locateVertex']>;
   /**
    * The noise lab's series (README, "Noise lab") for the current parameters along the lab's line
-   * (the one drawn in the lab, else through the model centre along x), whether the lab is open or not.
+   * (the one drawn in the lab, else through the model centre along x), whether the lab is open or
+   * not. Available once `ready` has resolved.
    */
   lab(): LabSeries;
 }
 
-/** patina.lab(): the series at the animation clock, with the band-limit weights of a pixel at the camera's target. */
-export function currentLabSeries(app: App, store: ParamStore, session: Session, line: LabLineState): LabSeries {
-  const params = store.peek();
-  const cam = session.camera();
-  const bounds = app.modelBounds;
-  const footprint = centreFootprint(cam.distance, cam.fovY ?? 45, app.info().height, params, bounds?.radius ?? 1);
-  return labSeries(params, line.line, { time: app.time, footprint, bounds });
-}
-
 export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>, labLine = new LabLineState()): PatinaApi {
+  // The lab's maths (the CPU noise mirror) stays out of first paint: loaded beside the first model.
+  let lab: typeof import('./lab/current-series') | null = null;
+  const labLoaded = import('./lab/current-series').then((m) => void (lab = m));
   return {
-    ready,
+    ready: Promise.all([ready, labLoaded]).then(() => {}),
     get: () => store.get(),
     set: (partial) => store.setFromInput(partial), // the console can send anything: checked at run time
     models: () => session.models.map((m) => ({ ...m })),
@@ -83,6 +78,9 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
       return app.time;
     },
     locateVertex: (primitive, vertex) => app.locateVertex(primitive, vertex),
-    lab: () => currentLabSeries(app, store, session, labLine),
+    lab() {
+      if (!lab) throw new Error('patina.lab() is available once patina.ready has resolved');
+      return lab.currentLabSeries(app, store, session, labLine);
+    },
   };
 }

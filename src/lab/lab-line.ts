@@ -2,7 +2,14 @@
 // panel (lazy chunk): the line the user drew, or the default through the model centre along x.
 // Kept here, outside the panel, so lab() answers for the same line whether the panel is open or not.
 
-import { DEFAULT_LAB_LINE, type LabLine } from './series';
+/** A segment in normalised model space, from `a` to `b`. */
+export interface LabLine {
+  readonly a: readonly [number, number, number];
+  readonly b: readonly [number, number, number];
+}
+
+/** Through the model centre along x, across the whole unit bounding sphere. */
+export const DEFAULT_LAB_LINE: LabLine = Object.freeze({ a: Object.freeze([-1, 0, 0] as const), b: Object.freeze([1, 0, 0] as const) });
 
 export class LabLineState {
   private current: LabLine = DEFAULT_LAB_LINE;

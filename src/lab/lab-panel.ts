@@ -9,7 +9,7 @@
 // The band-limit weights are those of a pixel at the camera's target (centreFootprint).
 
 import type { LabHost } from './lab-launcher';
-import { currentLabSeries } from '../api';
+import { currentLabSeries } from './current-series';
 import { DEFAULT_LAB_LINE, transformLine, fractalOptions, gradientNoise1D, latticeGradient, latticeValue, noiseSpacePoint, octaveTerms, valueNoise1D, type FadeKind, type LabLine, type LabSeries } from './series';
 import { fbm, seedLattice, type Vec3Tuple } from '../math/noise';
 import { LAB_COLORS, drawPlot, drawTile, prepareCanvas, type Series } from './plot';

@@ -19,14 +19,9 @@ import {
 } from '../math/noise';
 import type { Params } from '../params/schema';
 
-/** A segment in normalised model space, from `a` to `b`. */
-export interface LabLine {
-  readonly a: Vec3Tuple;
-  readonly b: Vec3Tuple;
-}
+import { DEFAULT_LAB_LINE, type LabLine } from './lab-line';
 
-/** Through the model centre along x, across the whole unit bounding sphere. */
-export const DEFAULT_LAB_LINE: LabLine = Object.freeze({ a: Object.freeze([-1, 0, 0] as const), b: Object.freeze([1, 0, 0] as const) });
+export { DEFAULT_LAB_LINE, type LabLine } from './lab-line';
 
 /** The sampled series (patina.lab()). */
 export interface LabSeries {
