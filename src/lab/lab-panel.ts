@@ -330,10 +330,7 @@ export class NoiseLabPanel {
   }
 
   private renderOctaves(s: LabSeries, width: number): void {
-    const params = this.host.session.store.peek();
-    const o = fractalOptions(params);
-    const bounds = this.host.app.modelBounds;
-    const time = this.host.app.time;
+    const tiles = this.octaveTiles();
     const rows = [...this.octaveList.children] as HTMLElement[];
     while (rows.length > s.octaves.length) rows.pop()!.remove();
     const plotWidth = Math.max(80, width - OCTAVE_TILE - 8);
@@ -360,16 +357,36 @@ export class NoiseLabPanel {
       tile.setAttribute('aria-label', `${label}, 2D tile over the model’s central plane`);
       const ctx = prepareCanvas(plot, plotWidth, ROW_HEIGHT);
       if (ctx) drawPlot(ctx, plotWidth, ROW_HEIGHT, { x: s.x, series: [{ values, color: w < 1 ? LAB_COLORS.text : LAB_COLORS.blue }], y: [-range, range], labels: false });
-      tile.width = OCTAVE_TILE;
-      tile.height = OCTAVE_TILE;
-      const tctx = tile.getContext('2d');
-      const a = s.amplitudes[i];
-      if (tctx)
-        drawTile(tctx, OCTAVE_TILE, -a, a, (u, v) => {
-          const p = noiseSpacePoint([u * 2 - 1, v * 2 - 1, 0], params, time, bounds);
-          return octaveTerms(p[0], p[1], p[2], o)[i] ?? 0;
-        });
+      if (tile.dataset.key !== tiles.key) {
+        tile.dataset.key = tiles.key;
+        tile.width = OCTAVE_TILE;
+        tile.height = OCTAVE_TILE;
+        const tctx = tile.getContext('2d');
+        const a = s.amplitudes[i];
+        const values = tiles.values;
+        if (tctx) drawTile(tctx, OCTAVE_TILE, -a, a, (u, v) => values[Math.floor(v * OCTAVE_TILE) * OCTAVE_TILE + Math.floor(u * OCTAVE_TILE)][i] ?? 0);
+      }
     });
+  }
+
+  private tileCache: { key: string; values: number[][] } | null = null;
+
+  /** Every octave's term on an OCTAVE_TILE² grid of the central plane (row-major from v = 0), computed once per noise change. */
+  private octaveTiles(): { key: string; values: number[][] } {
+    const params = this.host.session.store.peek();
+    const o = fractalOptions(params);
+    const time = this.host.app.time;
+    const bounds = this.host.app.modelBounds;
+    const key = JSON.stringify([o, params.noiseSpace, params.noiseScale, params.noiseOffset, params.noiseFlow, time, bounds?.radius]);
+    if (this.tileCache?.key === key) return this.tileCache;
+    const values: number[][] = [];
+    for (let j = 0; j < OCTAVE_TILE; j++)
+      for (let i = 0; i < OCTAVE_TILE; i++) {
+        const p = noiseSpacePoint([((i + 0.5) / OCTAVE_TILE) * 2 - 1, ((j + 0.5) / OCTAVE_TILE) * 2 - 1, 0], params, time, bounds);
+        values.push(octaveTerms(p[0], p[1], p[2], o));
+      }
+    this.tileCache = { key, values };
+    return this.tileCache;
   }
 
   private renderSums(s: LabSeries, width: number): void {
