@@ -12,6 +12,6 @@ export function currentLabSeries(app: App, store: ParamStore, session: Session, 
   const params = store.peek();
   const cam = session.camera();
   const bounds = app.modelBounds;
-  const footprint = centreFootprint(cam.distance, cam.fovY ?? 45, app.info().height, params, bounds?.radius ?? 1);
+  const footprint = centreFootprint(cam.distance, cam.fovY ?? 45, app.canvas.height, params, bounds?.radius ?? 1);
   return labSeries(params, line.line, { time: app.time, footprint, bounds });
 }

@@ -15,7 +15,8 @@ import { fbm, seedLattice, type Vec3Tuple } from '../math/noise';
 import { LAB_COLORS, drawPlot, drawTile, prepareCanvas, type Series } from './plot';
 import { THESIS_FIG3_CAPTION, THESIS_FIG3_CODE, variantSource } from './fig3-source';
 
-const MAP_SIZE = 128; // line picker tile, texels (= CSS px)
+const MAP_SIZE = 128; // line picker, CSS px (= canvas px)
+const MAP_TEXELS = 64; // its fBm tile, texels (scaled up: the fBm is smooth, and 64² keeps a slider drag fluid)
 const OCTAVE_TILE = 40; // one octave's 2D tile, texels
 const ROW_HEIGHT = 40;
 const PLOT_HEIGHT = 64;
@@ -257,7 +258,7 @@ export class NoiseLabPanel {
     };
   }
 
-  private mapImage: ImageData | null = null;
+  private mapImage: HTMLCanvasElement | null = null;
   private mapKey = '';
 
   private renderLine(s: LabSeries): void {
@@ -268,8 +269,9 @@ export class NoiseLabPanel {
     const ctx = this.map.getContext('2d');
     if (!ctx) return;
     if (key !== this.mapKey || !this.mapImage) {
-      drawTile(ctx, MAP_SIZE, -0.6, 0.6, this.mapTile());
-      this.mapImage = ctx.getImageData(0, 0, MAP_SIZE, MAP_SIZE);
+      this.mapImage ??= el('canvas', { width: MAP_TEXELS, height: MAP_TEXELS });
+      const tctx = this.mapImage.getContext('2d');
+      if (tctx) drawTile(tctx, MAP_TEXELS, -0.6, 0.6, this.mapTile());
       this.mapKey = key;
     }
     this.drawMapLine(this.host.line.line);
@@ -284,7 +286,8 @@ export class NoiseLabPanel {
   private drawMapLine(line: LabLine): void {
     const ctx = this.map.getContext('2d');
     if (!ctx || !this.mapImage) return;
-    ctx.putImageData(this.mapImage, 0, 0);
+    ctx.imageSmoothingEnabled = true;
+    ctx.drawImage(this.mapImage, 0, 0, MAP_SIZE, MAP_SIZE);
     const P = (q: Vec3Tuple): [number, number] => [((q[0] + 1) / 2) * MAP_SIZE, ((1 - q[1]) / 2) * MAP_SIZE];
     const [ax, ay] = P(line.a);
     const [bx, by] = P(line.b);
@@ -347,7 +350,8 @@ export class NoiseLabPanel {
         this.octaveList.append(row);
       }
       const w = s.weights[i];
-      row.style.opacity = String(0.3 + 0.7 * w);
+      // Only the pictures fade: the label stays readable (and says the weight).
+      (row.querySelector('.lab-row') as HTMLElement).style.opacity = String(0.3 + 0.7 * w);
       row.classList.toggle('lab-removed', w < 1);
       const label = `Octave ${i + 1}: f = ${fmt(s.frequencies[i])}, a = ${fmt(s.amplitudes[i])}` +
         (w < 1 ? ` — band-limit weight ${fmt(w, 2)}${w === 0 ? ' (removed at this pixel)' : ''}` : '');

@@ -111,6 +111,11 @@ test('?lab=1 opens the lab; axe finds no serious violation in it', async ({ page
   await boot(page, 'lab=1&preset=fig17d');
   await expect(page.locator('#lab-panel')).toBeVisible();
   await expect(page.locator('#lab-panel .lab-octave').first()).toBeVisible();
+  // From far away band-limiting removes the fine octaves: their rows are greyed (and checked too).
+  await page.evaluate(() => window.patina.camera({ distance: 40 }));
+  await expect(page.locator('#lab-panel .lab-removed').first()).toBeVisible();
+  await expect(page.locator('#lab-panel .lab-removed').first()).toContainText('band-limit weight');
+  expect((await page.evaluate(() => window.patina.lab().weights)).at(-1)).toBe(0);
   await waitIdle(page);
   expect(await seriousViolationsIn(page, '#lab-panel', '#toolbar')).toEqual([]);
 });
