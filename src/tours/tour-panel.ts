@@ -180,6 +180,8 @@ export class TourPanel {
       return; // the page already explains a model that failed to load
     }
     if (step.params) session.store.set(step.params);
+    // Every step starts from the model's home view, turned by the step's own camera if it has one.
+    session.setCamera('home');
     if (step.camera) session.setCamera(step.camera);
     highlightControl(step.focus);
     this.updateCheck();

@@ -22,7 +22,7 @@ export interface TourStep {
   readonly preset: string;
   /** applied on top of the preset */
   readonly params?: Partial<Params>;
-  /** applied after the preset's model is on screen (degrees, model units) */
+  /** applied after the preset's model is on screen, on top of its home view (degrees, model units); absent: the home view */
   readonly camera?: Partial<CameraPose>;
   /** the control to look at */
   readonly focus: ParamId;

@@ -57,6 +57,7 @@ test('step links move through the tour in the page; Show me meets the task; the 
   await expect(panel).toHaveAttribute('data-done', 'false');
   await expect(page).toHaveURL(/[?&]tour=2&step=2/);
   await expect(page.locator('#panel [data-param="roughness"]')).toHaveClass(/tour-focus/);
+  expect(await page.evaluate(() => window.patina.info().model)).toMatch(/earring/i);
   await page.evaluate(() => window.patina.set({ roughness: 0.9 }));
   await expect(panel).toHaveAttribute('data-done', 'true');
 
