@@ -11,6 +11,8 @@ import { filesFromFileList, type InputFile } from './gltf/load';
 import type { CompareResult, Comparisons, SweepResult } from './compare/comparisons';
 import type { Inspection } from './inspect/inspection';
 import type { HeightResult } from './params/height-source';
+import type { LabSeries } from './lab/series';
+import { LabLineState } from './lab/lab-line';
 
 export type { BundledModel } from './session';
 
@@ -47,11 +49,20 @@ export interface PatinaApi {
   setHeight(source: string | null): Promise<HeightResult>;
   /** The live height function's source on screen, or null for the built-in. */
   height(): string | null;
+  /**
+   * The noise lab's series (README, "Noise lab") for the current parameters along the lab's line
+   * (the one drawn in the lab, else through the model centre along x), whether the lab is open or
+   * not. Available once `ready` has resolved.
+   */
+  lab(): LabSeries;
 }
 
-export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>, comparisons: () => Promise<Comparisons>): PatinaApi {
+export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>, comparisons: () => Promise<Comparisons>, labLine = new LabLineState()): PatinaApi {
+  // The lab's maths (the CPU noise mirror) stays out of first paint: loaded beside the first model.
+  let lab: typeof import('./lab/current-series') | null = null;
+  const labLoaded = import('./lab/current-series').then((m) => void (lab = m));
   return {
-    ready,
+    ready: Promise.all([ready, labLoaded]).then(() => {}),
     get: () => store.get(),
     set: (partial) => store.setFromInput(partial), // the console can send anything: checked at run time
     models: () => session.models.map((m) => ({ ...m })),
@@ -88,5 +99,9 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
     },
     setHeight: (source) => session.setHeight(source),
     height: () => session.height,
+    lab() {
+      if (!lab) throw new Error('patina.lab() is available once patina.ready has resolved');
+      return lab.currentLabSeries(app, store, session, labLine);
+    },
   };
 }

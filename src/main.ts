@@ -29,6 +29,9 @@ import { OriginPolicy, eventMessage } from './embed/protocol';
 import { installEmbedOverlay } from './embed/overlay';
 import { startBench } from './bench';
 import type { Comparisons } from './compare/comparisons';
+import { LabLineState } from './lab/lab-line';
+import { installLabLauncher } from './lab/lab-launcher';
+import { installTourLauncher } from './tours/tour-launcher';
 
 declare global {
   interface Window {
@@ -219,8 +222,27 @@ async function boot(): Promise<void> {
         if (message) messages.show('error', message, undefined, { group: 'compare' });
       },
     })));
-  window.patina = createApi(app, store, s, ready, openComparisons);
+  const labLine = new LabLineState();
+  window.patina = createApi(app, store, s, ready, openComparisons, labLine);
   if (url.searchParams.has('compare') || url.searchParams.has('sweep')) void ready.then(async () => (await openComparisons()).openFromUrl(url.searchParams));
+  if (withUi) {
+    // The noise lab (a lazy chunk): the toolbar button, and ?lab=1.
+    installLabLauncher(
+      { app, session: s, line: labLine, button: document.getElementById('lab-toggle') as HTMLButtonElement, container: document.body },
+      page.lab,
+    );
+    // Guided tours (a lazy chunk): the toolbar button, and ?tour=<chapter>&step=<n>.
+    installTourLauncher(
+      {
+        session: s,
+        button: document.getElementById('tour-open') as HTMLButtonElement,
+        container: document.body,
+        warn: (text) => messages.show('warning', text, undefined, { group: 'url' }),
+      },
+      url.searchParams,
+      ready,
+    );
+  }
   if (!page.embed) void ready.then(() => startUrlSync(s));
   if (window.parent !== window) {
     const bridge = new EmbedBridge(s, page.allowOrigins);

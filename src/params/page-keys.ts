@@ -28,6 +28,9 @@ export const PAGE_KEYS = [
   { key: 't', meaning: 'animation clock frozen at this many seconds' },
   { key: 'compare', meaning: 'split view: side B is a preset (compare=fig12-phong) or one change (compare=shading:phong)' },
   { key: 'sweep', meaning: 'sweep sheet of one or two parameters (sweep=metallic:0,0.5,1;roughness:0.1,0.5,0.9)' },
+  { key: 'lab', meaning: 'lab=1: open the noise lab panel' },
+  { key: 'tour', meaning: 'tour=<chapter>: a guided tour of a thesis chapter (1, 2, 3)' },
+  { key: 'step', meaning: 'step=<n>: the step of the tour, from 1' },
 ] as const satisfies readonly PageKey[];
 
 export type PageKeyName = (typeof PAGE_KEYS)[number]['key'];
