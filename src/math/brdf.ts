@@ -96,27 +96,8 @@ export function cookTorrance(
   metallic: number,
   roughness: number,
 ): RGB {
-  const NdotL = Math.max(dot(N, L), 0);
-  if (NdotL <= 0) return [0, 0, 0];
-  const H = normalize([V[0] + L[0], V[1] + L[1], V[2] + L[2]]);
-  const NdotV = Math.max(dot(N, V), 0);
-  const NdotH = Math.max(dot(N, H), 0);
-  const VdotH = Math.max(dot(V, H), 0);
-
-  const F0 = f0Metallic(albedo, metallic);
-  const F = fresnelSchlick(VdotH, F0);
-  const D = distributionGGX(NdotH, roughness);
-  const G = geometrySmith(NdotV, NdotL, roughness);
-
-  const specDenom = 4 * NdotV * NdotL + EPSILON;
-  const out: RGB = [0, 0, 0];
-  for (let i = 0; i < 3; i++) {
-    const specular = (D * G * F[i]) / specDenom;
-    const kD = (1 - F[i]) * (1 - metallic);
-    const diffuse = (kD * albedo[i]) / PI;
-    out[i] = (diffuse + specular) * NdotL;
-  }
-  return out;
+  const { diffuse, specular } = cookTorranceTerms(N, V, L, albedo, metallic, roughness);
+  return [diffuse[0] + specular[0], diffuse[1] + specular[1], diffuse[2] + specular[2]];
 }
 
 // --- brdf/terms.glsl -----------------------------------------------------------------------
