@@ -105,7 +105,7 @@ export class InspectorUi {
     }
   }
 
-  /** The card starts at the left edge; over the crosshair it moves to the crosshair's other side where that fits beside the control panel (the view's right inset). */
+  /** The card starts at the left edge; over the crosshair it moves to the crosshair's other side where that fits. */
   private keepClearOfCrosshair(): void {
     const card = this.card;
     card.style.left = '';
@@ -114,7 +114,7 @@ export class InspectorUi {
     const x = cross.left + cross.width / 2;
     if (x < box.left - 12 || x > box.right + 12) return;
     const right = x + 24;
-    if (right + box.width <= window.innerWidth - 8 - this.app.insets.right) card.style.left = `${right}px`;
+    if (right + box.width <= window.innerWidth - 8) card.style.left = `${right}px`;
     else if (x - 24 - box.width >= 8) card.style.left = `${x - 24 - box.width}px`;
   }
 
