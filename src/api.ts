@@ -11,7 +11,7 @@ import { filesFromFileList, type InputFile } from './gltf/load';
 import type { CompareResult, Comparisons, SweepResult } from './compare/comparisons';
 import type { Inspection } from './inspect/inspection';
 import type { HeightResult } from './params/height-source';
-import type { LabSeries } from './lab/series';
+import type { CurrentLabSeries } from './lab/current-series';
 import { LabLineState } from './lab/lab-line';
 
 export type { BundledModel } from './session';
@@ -51,10 +51,16 @@ export interface PatinaApi {
   height(): string | null;
   /**
    * The noise lab's series (README, "Noise lab") for the current parameters along the lab's line
-   * (the one drawn in the lab, else through the model centre along x), whether the lab is open or
-   * not. Available once `ready` has resolved.
+   * (the scanline under the pointer, a line drawn on the model or on the lab's map, else through
+   * the model centre along x), whether the lab is open or not. Available once `ready` has resolved.
    */
-  lab(): LabSeries;
+  lab(): CurrentLabSeries;
+  /**
+   * Sets the lab's line: `{ scanline: y, x? }` (a canvas row, CSS px; x: the pointer on it),
+   * `{ from: [x, y], to: [x, y] }` (a line drawn on the canvas), `{ a, b }` (normalised model space),
+   * or null (the default). Returns lab() for it. Available once `ready` has resolved.
+   */
+  setLabLine(line: unknown): CurrentLabSeries;
 }
 
 export function createApi(app: App, store: ParamStore, session: Session, ready: Promise<void>, comparisons: () => Promise<Comparisons>, labLine = new LabLineState()): PatinaApi {
@@ -101,6 +107,11 @@ export function createApi(app: App, store: ParamStore, session: Session, ready: 
     height: () => session.height,
     lab() {
       if (!lab) throw new Error('patina.lab() is available once patina.ready has resolved');
+      return lab.currentLabSeries(app, store, session, labLine);
+    },
+    setLabLine(line) {
+      if (!lab) throw new Error('patina.setLabLine() is available once patina.ready has resolved');
+      labLine.set(lab.parseLabLine(line));
       return lab.currentLabSeries(app, store, session, labLine);
     },
   };

@@ -182,6 +182,7 @@ export class App {
   private frameWaiters: (() => void)[] = [];
   /** CSS pixels of the canvas covered by the UI on each side (setViewInsets). */
   private viewInsets = { left: 0, right: 0, top: 0, bottom: 0 };
+  private insetSources = new Map<string, { left: number; right: number; top: number; bottom: number }>();
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -427,12 +428,15 @@ export class App {
   }
 
   /**
-   * CSS pixels of the canvas the UI covers on each side (the panel on a desktop): the model is
-   * framed in the rest. Omitted sides are 0. Redraws when it changes.
+   * CSS pixels of the canvas the UI covers on each side (the panel on a desktop, the noise lab on
+   * the left): the model is framed in the rest. Each `source` sets its own; the covered size of a
+   * side is the largest any source gives. Omitted sides are 0. Redraws when it changes.
    */
-  setViewInsets(insets: { left?: number; right?: number; top?: number; bottom?: number }): void {
+  setViewInsets(insets: { left?: number; right?: number; top?: number; bottom?: number }, source = 'panel'): void {
     const px = (v: number | undefined): number => (typeof v === 'number' && Number.isFinite(v) && v > 0 ? v : 0);
-    const next = { left: px(insets.left), right: px(insets.right), top: px(insets.top), bottom: px(insets.bottom) };
+    this.insetSources.set(source, { left: px(insets.left), right: px(insets.right), top: px(insets.top), bottom: px(insets.bottom) });
+    const next = { left: 0, right: 0, top: 0, bottom: 0 };
+    for (const one of this.insetSources.values()) for (const side of ['left', 'right', 'top', 'bottom'] as const) next[side] = Math.max(next[side], one[side]);
     const now = this.viewInsets;
     if (next.left === now.left && next.right === now.right && next.top === now.top && next.bottom === now.bottom) return;
     this.viewInsets = next;
@@ -669,6 +673,16 @@ export class App {
     const top = Math.floor((y * height) / (this.canvas.clientHeight || height));
     const read = readInspectPixels(this.gl, this.renderer, this.frameDescription(width, height), px, height - 1 - top);
     return { read, top };
+  }
+
+  /**
+   * Calls `read` with the GL context, the renderer and the description of the frame on screen
+   * (device pixels), for synchronous read-back passes (the noise lab samples its line on the model
+   * with src/inspect/region-read.ts); null while the context is lost or no model is drawn.
+   */
+  withCurrentFrame<T>(read: (gl: WebGL2RenderingContext, renderer: Renderer, frame: Frame) => T): T | null {
+    if (this.lost || !this.gpuModel) return null;
+    return read(this.gl, this.renderer, this.frameDescription(this.canvas.width, this.canvas.height));
   }
 
   info(): AppInfo {

@@ -3,14 +3,20 @@
 // math/noise.ts). It listens to the parameter store, the camera (the band-limit footprint) and the
 // line; it never touches GL.
 //
-// The line: no CPU ray cast exists, so the line is picked on a map of the fBm over the model's
-// central xy plane (normalised model space, z = 0): the default runs through the model centre
-// along x; drag on the map to draw another, or focus it and turn it with ←/→ and move it with ↑/↓.
-// The band-limit weights are those of a pixel at the camera's target (centreFootprint).
+// The line (lab-line.ts): the scanline under the pointer (the row under it on the canvas, sampled
+// on the model through the GPU; ↑/↓ on the Row slider move it), a line drawn on the model (the
+// next drag on the canvas after "Draw on the model", line-on-model.ts), or a segment on a map of
+// the fBm over the model's central xy plane (normalised model space, z = 0; drag on the map, or
+// focus it and turn it with ←/→ and move it with ↑/↓). On the model the band-limit weights are
+// those of the pointer's pixel; on the plane, of a pixel at the camera's target (centreFootprint).
+// While open, the lab tells the app how much of the canvas' left it covers, so the model is
+// framed beside it (app.setViewInsets).
 
 import type { LabHost } from './lab-launcher';
 import { currentLabSeries } from './current-series';
-import { DEFAULT_LAB_LINE, transformLine, fractalOptions, gradientNoise1D, latticeGradient, latticeValue, noiseSpacePoint, octaveTerms, valueNoise1D, type FadeKind, type LabLine, type LabSeries } from './series';
+import { DEFAULT_LAB_LINE, transformLine, fractalOptions, gradientNoise1D, latticeGradient, latticeValue, noiseSpacePoint, octaveTerms, valueNoise1D, type FadeKind, type LabSeries, type PlaneLine } from './series';
+import { ModelLineTool } from './line-on-model';
+import { coveredLeft } from '../ui/view-insets';
 import { fbm, seedLattice, type Vec3Tuple } from '../math/noise';
 import { LAB_COLORS, drawPlot, drawTile, prepareCanvas, type Series } from './plot';
 import { THESIS_FIG3_CAPTION, THESIS_FIG3_CODE, variantSource } from './fig3-source';
@@ -22,6 +28,15 @@ const ROW_HEIGHT = 40;
 const PLOT_HEIGHT = 64;
 const ROTATE_STEP = (5 * Math.PI) / 180;
 const MOVE_STEP = 0.05;
+/** The lab frames the model beside itself only while that leaves the view at least this wide (CSS px). */
+const MIN_FREE_VIEW = 320;
+
+type LineMode = 'scanline' | 'screen' | 'plane';
+const LINE_MODES: readonly { value: LineMode; label: string }[] = [
+  { value: 'scanline', label: 'The scanline under the pointer' },
+  { value: 'screen', label: 'A line drawn on the model' },
+  { value: 'plane', label: 'A line on the model’s central plane (map)' },
+];
 
 const FADES: readonly { value: FadeKind; label: string }[] = [
   { value: 'linear', label: 'Linear  t' },
@@ -40,6 +55,8 @@ function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLEl
 }
 
 const fmt = (v: number, digits = 3): string => String(Number(v.toFixed(digits)));
+/** A difference near 0 in scientific notation (2.3e-7), else like fmt. */
+const small = (v: number): string => (v !== 0 && Math.abs(v) < 1e-3 ? v.toExponential(1) : fmt(v, 4));
 const fmtPoint = (p: Vec3Tuple): string => `(${p.map((v) => fmt(v, 2)).join(', ')})`;
 
 export class NoiseLabPanel {
@@ -55,6 +72,12 @@ export class NoiseLabPanel {
   private bump!: { plot: HTMLCanvasElement; caption: HTMLElement };
   private fig3!: { patina: HTMLElement; note: HTMLElement };
   private drag: { a: Vec3Tuple } | null = null;
+  /** The last line on the central plane (the map shows it whatever the current line is). */
+  private planeLine: PlaneLine = DEFAULT_LAB_LINE;
+  private modes!: Map<LineMode, HTMLInputElement>;
+  private row!: HTMLInputElement;
+  private drawButton!: HTMLButtonElement;
+  private modelTool!: ModelLineTool;
 
   constructor(
     private host: LabHost,
@@ -71,12 +94,32 @@ export class NoiseLabPanel {
       this.disposers.push(() => watch.disconnect());
       place();
     }
+    this.modelTool = new ModelLineTool({
+      canvas: host.app.canvas,
+      line: host.line,
+      freeSpan: () => {
+        const { left, right } = host.app.insets;
+        return [left, host.app.canvas.clientWidth - right];
+      },
+      onDrawingChange: (drawing) => {
+        this.drawButton.setAttribute('aria-pressed', String(drawing));
+        this.drawButton.textContent = drawing ? 'Drag on the model… (Esc cancels)' : 'Draw on the model';
+      },
+    });
     this.disposers.push(
+      () => this.modelTool.dispose(),
       host.session.on((e) => {
         if (e.type === 'params' || e.type === 'camera' || e.type === 'model') this.schedule();
       }),
-      host.line.subscribe(() => this.schedule()),
+      host.line.subscribe((line) => {
+        if (line.kind !== 'scanline' && line.kind !== 'screen') this.planeLine = line;
+        this.schedule();
+      }),
+      host.app.onDrawn(() => this.scheduleIfSurface()),
     );
+    // Opened on the untouched default, the lab samples the model: the scanline through the canvas' middle until the pointer moves.
+    if (host.line.line === DEFAULT_LAB_LINE) host.line.set({ kind: 'scanline', y: Math.round(host.app.canvas.clientHeight / 2) });
+    this.watchInsets();
     const resize = new ResizeObserver(() => this.schedule());
     resize.observe(this.root);
     this.disposers.push(() => resize.disconnect());
@@ -91,6 +134,34 @@ export class NoiseLabPanel {
     cancelAnimationFrame(this.frame);
     for (const d of this.disposers) d();
     this.root.remove();
+    this.host.app.setViewInsets({}, 'lab');
+  }
+
+  /** Frames the model beside the lab (left inset) while that leaves enough of the view. */
+  private watchInsets(): void {
+    const canvas = this.host.app.canvas;
+    const update = (): void => {
+      const box = canvas.getBoundingClientRect();
+      const left = Math.round(coveredLeft(this.root.getBoundingClientRect(), box));
+      const free = box.width - left - this.host.app.insets.right;
+      this.host.app.setViewInsets({ left: free >= MIN_FREE_VIEW ? left : 0 }, 'lab');
+    };
+    const ro = new ResizeObserver(update);
+    ro.observe(this.root);
+    ro.observe(canvas);
+    this.disposers.push(() => ro.disconnect());
+    update();
+  }
+
+  /** A line on the model follows what is drawn (an animation, a model that loaded, a reframing). */
+  private lastDrawnKey = '';
+  private scheduleIfSurface(): void {
+    const line = this.host.line.line;
+    if (line.kind !== 'scanline' && line.kind !== 'screen') return;
+    const key = `${this.host.app.time}|${JSON.stringify(this.host.app.insets)}|${this.host.app.canvas.width}x${this.host.app.canvas.height}`;
+    if (key === this.lastDrawnKey) return;
+    this.lastDrawnKey = key;
+    this.schedule();
   }
 
   private schedule(): void {
@@ -114,7 +185,24 @@ export class NoiseLabPanel {
     this.installLinePicker(this.map);
     const reset = el('button', { type: 'button' }, 'Reset line');
     reset.addEventListener('click', () => this.host.line.set(null));
-    this.lineText = el('p', { className: 'lab-note', 'aria-live': 'polite' });
+    this.lineText = el('p', { className: 'lab-note', id: 'lab-line-text', 'aria-live': 'polite' });
+
+    this.modes = new Map();
+    const modeList = el('fieldset', { className: 'lab-modes' }, el('legend', {}, 'Sample along'));
+    for (const m of LINE_MODES) {
+      const input = el('input', { type: 'radio', name: 'lab-line-mode', value: m.value });
+      input.addEventListener('change', () => input.checked && this.chooseMode(m.value));
+      this.modes.set(m.value, input);
+      modeList.append(el('label', { className: 'lab-mode' }, input, el('span', {}, m.label)));
+    }
+    this.row = el('input', { type: 'range', id: 'lab-row', min: '0', max: '100', step: '1', 'aria-describedby': 'lab-line-text' });
+    this.row.addEventListener('input', () => {
+      const h = this.host.app.canvas.clientHeight;
+      const current = this.host.line.line;
+      this.host.line.set({ kind: 'scanline', y: Math.round((Number(this.row.value) / 100) * (h - 1)), ...(current.kind === 'scanline' && current.x !== undefined ? { x: current.x } : {}) });
+    });
+    this.drawButton = el('button', { type: 'button', className: 'lab-draw', 'aria-pressed': 'false' }, 'Draw on the model');
+    this.drawButton.addEventListener('click', () => this.modelTool.setArmed(!this.modelTool.drawing));
 
     const fadeSelect = el('select', { id: 'lab-fade', 'aria-describedby': 'lab-fig1-caption' });
     for (const f of FADES) fadeSelect.add(new Option(f.label, f.value, false, f.value === this.fade));
@@ -152,6 +240,9 @@ export class NoiseLabPanel {
       el('div', { className: 'lab-head' }, el('h2', { id: 'lab-title' }, 'Noise lab'), close),
       section(
         'Sample line',
+        modeList,
+        el('label', { className: 'lab-field lab-row-field' }, el('span', {}, 'Row'), this.row),
+        el('div', { className: 'lab-row' }, this.drawButton),
         el('div', { className: 'lab-row' }, this.map, el('div', {}, this.lineText, reset)),
       ),
       section(
@@ -165,9 +256,9 @@ export class NoiseLabPanel {
       ),
       section(
         'Figure 2 — the octave stack',
-        el('p', { className: 'lab-note' }, 'Each row is a_i · n(f_i · x) along the line, with a 2D tile of the octave over the model’s central plane. Octaves that band-limiting removes at a pixel in the middle of the model are greyed by their weight.'),
+        el('p', { className: 'lab-note' }, 'Each row is a_i · n(f_i · x) along the line, with a 2D tile of the octave over the model’s central plane. Octaves that band-limiting removes at the pointer’s pixel (on the plane line: a pixel in the middle of the model) are greyed by their weight.'),
         this.octaveList,
-        el('p', { className: 'lab-plot-title' }, 'fBm = Σ a_i · n(f_i · x) (dashed: band-limited at that pixel)'),
+        el('p', { className: 'lab-plot-title' }, 'fBm = Σ a_i · n(f_i · x) (dashed: band-limited at each sample’s own pixel; dots: the GPU’s value there)'),
         this.sums.fbm,
         el('p', { className: 'lab-plot-title' }, 'Turbulence = Σ |a_i · n(f_i · x)|: the fold makes creases at every zero'),
         this.sums.turbulence,
@@ -194,6 +285,20 @@ export class NoiseLabPanel {
   }
 
   // ---- the line picker ---------------------------------------------------------------------
+
+  private chooseMode(mode: LineMode): void {
+    const h = this.host.app.canvas.clientHeight;
+    if (mode === 'scanline') {
+      this.modelTool.setArmed(false);
+      this.host.line.set({ kind: 'scanline', y: Math.round((Number(this.row.value) / 100) * (h - 1)) });
+    } else if (mode === 'screen') {
+      this.modelTool.setArmed(true); // the line is set when the drag ends
+    } else {
+      this.modelTool.setArmed(false);
+      this.host.line.set(this.planeLine);
+    }
+    this.schedule();
+  }
 
   /** Map pixel (CSS) → normalised model space on the central plane (x right, y up, z = 0). */
   private mapPoint(e: PointerEvent): Vec3Tuple {
@@ -230,13 +335,17 @@ export class NoiseLabPanel {
       const move = e.key === 'ArrowUp' ? MOVE_STEP : e.key === 'ArrowDown' ? -MOVE_STEP : 0;
       if (!turn && !move) return;
       e.preventDefault();
-      this.host.line.set(transformLine(this.host.line.line, turn, move));
+      this.host.line.set(transformLine(this.planeLine, turn, move));
     });
   }
 
   // ---- drawing -----------------------------------------------------------------------------
 
   private render(): void {
+    const line = this.host.line.line;
+    const kind: LineMode = this.modelTool.drawing ? 'screen' : (line.kind ?? 'plane');
+    for (const [mode, input] of this.modes) input.checked = mode === kind;
+    if (line.kind === 'scanline') this.row.value = String(Math.round((100 * line.y) / Math.max(1, this.host.app.canvas.clientHeight - 1)));
     const params = this.host.session.store.peek();
     const s = currentLabSeries(this.host.app, this.host.session.store, this.host.session, this.host.line);
     const width = Math.max(160, Math.floor((this.root.clientWidth || 400) - 28));
@@ -274,16 +383,33 @@ export class NoiseLabPanel {
       if (tctx) drawTile(tctx, MAP_TEXELS, -0.6, 0.6, this.mapTile());
       this.mapKey = key;
     }
-    this.drawMapLine(this.host.line.line);
-    const line = this.host.line.line;
-    const isDefault = line === DEFAULT_LAB_LINE;
-    this.lineText.textContent =
-      `${isDefault ? 'Through the model centre along x' : 'Drawn'}: model space ${fmtPoint(line.a)} → ${fmtPoint(line.b)}; ` +
-      `${fmt(s.x[s.x.length - 1], 2)} noise units, ${s.x.length} samples. ` +
-      `Pixel in noise space at the model centre: ${s.footprint > 0 ? fmt(s.footprint, 4) : 'band-limiting off'}.`;
+    this.drawMapLine(this.planeLine);
+    this.map.classList.toggle('lab-map-idle', s.source !== 'plane');
+    this.lineText.textContent = `${this.lineDescription(s)} ${this.footprintDescription(s)}`;
   }
 
-  private drawMapLine(line: LabLine): void {
+  private lineDescription(s: LabSeries): string {
+    const line = this.host.line.line;
+    const along = `${fmt(s.length, 2)} noise units, ${s.x.length} samples`;
+    if (line.kind === 'scanline' || line.kind === 'screen') {
+      const where = line.kind === 'scanline'
+        ? `Scanline at row ${Math.round(line.y)} px${line.x === undefined ? ' (move the pointer over the model)' : ''}`
+        : `Drawn on the model from (${Math.round(line.from[0])}, ${Math.round(line.from[1])}) to (${Math.round(line.to[0])}, ${Math.round(line.to[1])}) px`;
+      if (s.note) return `${where}: ${s.note}`;
+      const gaps = s.breaks.length ? `, leaving the model ${s.breaks.length} time${s.breaks.length > 1 ? 's' : ''}` : '';
+      return `${where}: ${along} on the model${gaps}, read from the GPU at each pixel.`;
+    }
+    const isDefault = line === DEFAULT_LAB_LINE;
+    return `${isDefault ? 'Through the model centre along x' : 'Drawn on the map'}: model space ${fmtPoint(line.a)} → ${fmtPoint(line.b)}; ${along}.`;
+  }
+
+  private footprintDescription(s: LabSeries): string {
+    if (!(s.footprint > 0)) return 'Band-limiting is off: every octave keeps its full weight.';
+    const at = s.footprintAt === 'pointer' && s.footprintPixel ? `at the pointer’s pixel (${s.footprintPixel.map((v) => Math.round(v)).join(', ')})` : 'at the model centre';
+    return `Pixel size in noise space ${at}: ${fmt(s.footprint, 4)}.`;
+  }
+
+  private drawMapLine(line: PlaneLine): void {
     const ctx = this.map.getContext('2d');
     if (!ctx || !this.mapImage) return;
     ctx.imageSmoothingEnabled = true;
@@ -305,7 +431,7 @@ export class NoiseLabPanel {
 
   private renderFig1(s: LabSeries, width: number, seed: number): void {
     const f0 = s.frequencies[0] ?? 1;
-    const cells = Math.max(1, f0 * (s.x[s.x.length - 1] || 1));
+    const cells = Math.max(1, f0 * (s.length || 1));
     const u = s.x.map((_, j) => (j / (s.x.length - 1)) * cells);
     const shift = seedLattice(seed).shift[0];
     const lattice = Array.from({ length: Math.floor(cells) + 1 }, (_, i) => i);
@@ -354,13 +480,13 @@ export class NoiseLabPanel {
       (row.querySelector('.lab-row') as HTMLElement).style.opacity = String(0.3 + 0.7 * w);
       row.classList.toggle('lab-removed', w < 1);
       const label = `Octave ${i + 1}: f = ${fmt(s.frequencies[i])}, a = ${fmt(s.amplitudes[i])}` +
-        (w < 1 ? ` — band-limit weight ${fmt(w, 2)}${w === 0 ? ' (removed at this pixel)' : ''}` : '');
+        (w < 1 ? ` — band-limit weight ${w > 0.995 ? '> 0.99' : fmt(w, 2)}${w === 0 ? ' (removed at this pixel)' : ''}` : '');
       row.querySelector('.lab-octave-label')!.textContent = label;
       const [plot, tile] = row.querySelectorAll('canvas');
       plot.setAttribute('aria-label', `${label}, along the line`);
       tile.setAttribute('aria-label', `${label}, 2D tile over the model’s central plane`);
       const ctx = prepareCanvas(plot, plotWidth, ROW_HEIGHT);
-      if (ctx) drawPlot(ctx, plotWidth, ROW_HEIGHT, { x: s.x, series: [{ values, color: w < 1 ? LAB_COLORS.text : LAB_COLORS.blue }], y: [-range, range], labels: false });
+      if (ctx) drawPlot(ctx, plotWidth, ROW_HEIGHT, { x: s.x, breaks: s.breaks, series: [{ values, color: w < 1 ? LAB_COLORS.text : LAB_COLORS.blue }], y: [-range, range], labels: false });
       if (tile.dataset.key !== tiles.key) {
         tile.dataset.key = tiles.key;
         tile.width = OCTAVE_TILE;
@@ -396,20 +522,25 @@ export class NoiseLabPanel {
   private renderSums(s: LabSeries, width: number): void {
     const plot = (canvas: HTMLCanvasElement, series: Series[], y?: [number, number]) => {
       const ctx = prepareCanvas(canvas, width, PLOT_HEIGHT);
-      if (ctx) drawPlot(ctx, width, PLOT_HEIGHT, { x: s.x, series, y });
+      if (ctx) drawPlot(ctx, width, PLOT_HEIGHT, { x: s.x, breaks: s.breaks, series, y });
     };
-    const limited = s.x.map((_, j) => s.octaves.reduce((sum, row, i) => sum + s.weights[i] * row[j], 0));
+    const limited = s.bandLimited.some((v, j) => Math.abs(v - s.fbm[j]) > 1e-9);
     plot(this.sums.fbm, [
       { values: s.fbm, color: LAB_COLORS.accent },
-      ...(s.weights.some((w) => w < 1) ? [{ values: limited, color: LAB_COLORS.text, dash: [4, 3] }] : []),
+      ...(limited ? [{ values: s.bandLimited, color: LAB_COLORS.text, dash: [4, 3] }] : []),
+      ...(s.gpu ? [{ values: s.gpu.fbm, color: LAB_COLORS.blue, dots: true }] : []),
     ]);
     plot(this.sums.turbulence, [{ values: s.turbulence, color: LAB_COLORS.green }]);
     plot(this.sums.marble, [{ values: s.marble, color: LAB_COLORS.pink }], [0, 1]);
-    const range = (v: number[]) => `${fmt(Math.min(...v), 2)} … ${fmt(Math.max(...v), 2)}`;
+    const range = (v: number[]) => (v.length ? `${fmt(Math.min(...v), 2)} … ${fmt(Math.max(...v), 2)}` : '—');
     const kept = s.weights.filter((w) => w > 0).length;
+    const pixel = s.footprintAt === 'pointer' ? 'at the pointer’s pixel' : 'at a pixel in the middle of the model';
+    const agree = s.gpu && s.gpu.fbm.length
+      ? ` The GPU’s fBm differs from the CPU’s band-limited one by at most ${small(Math.max(...s.gpu.fbm.map((g, j) => Math.abs(g - s.bandLimited[j]))))}.`
+      : '';
     this.sums.caption.textContent =
       `Along the line: fBm ${range(s.fbm)}, turbulence ${range(s.turbulence)}, marble ${range(s.marble)}. ` +
-      `Band-limiting keeps ${kept} of ${s.weights.length} octaves at a pixel in the middle of the model.`;
+      `Band-limiting keeps ${kept} of ${s.weights.length} octaves ${pixel}.${agree}`;
   }
 
   private renderBump(s: LabSeries, width: number, params: ReturnType<LabHost['session']['store']['peek']>): void {
@@ -420,6 +551,7 @@ export class NoiseLabPanel {
     if (ctx)
       drawPlot(ctx, width, PLOT_HEIGHT + 16, {
         x: s.x,
+        breaks: s.breaks,
         series: [
           { values: f, color: LAB_COLORS.text, width: 1 },
           { values: s.height, color: LAB_COLORS.accent, width: 2 },
@@ -427,9 +559,9 @@ export class NoiseLabPanel {
         levels: on ? [{ y: t, color: LAB_COLORS.accent, dash: [4, 3], label: `threshold ${fmt(t)}` }] : [],
         below: on ? { values: f, level: t, color: LAB_COLORS.shade } : undefined,
       });
-    const below = f.filter((v) => on && v < t).length;
+    const below = f.filter((v) => on && v < t).length / Math.max(1, f.length);
     this.bump.caption.textContent = on
-      ? `h = min(${fmt(t)}, ${params.bumpFractal}): the bump keeps only the shaded valleys below the threshold, ${Math.round((100 * below) / f.length)} % of the line${params.bumpOn ? '' : ' (the bump is off)'}.`
+      ? `h = min(${fmt(t)}, ${params.bumpFractal}): the bump keeps only the shaded valleys below the threshold, ${Math.round(100 * below)} % of the line${params.bumpOn ? '' : ' (the bump is off)'}.`
       : `No threshold: h = ${params.bumpFractal} everywhere, so every point is perturbed (the thesis' "polluted" look)${params.bumpOn ? '' : ' (the bump is off)'}.`;
   }
 

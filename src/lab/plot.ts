@@ -8,6 +8,8 @@ export interface Series {
   width?: number;
   dash?: number[];
   alpha?: number;
+  /** dots at the samples instead of a line (values measured elsewhere, e.g. on the GPU) */
+  dots?: boolean;
 }
 
 export interface PlotSpec {
@@ -25,6 +27,8 @@ export interface PlotSpec {
   grid?: readonly number[];
   /** y-axis end labels */
   labels?: boolean;
+  /** sample indices where the line starts again (the sample does not follow the one before) */
+  breaks?: readonly number[];
 }
 
 export const LAB_COLORS = {
@@ -83,11 +87,12 @@ export function drawPlot(ctx: CanvasRenderingContext2D, w: number, h: number, sp
     ctx.lineTo(X(g), bottom);
     ctx.stroke();
   }
+  const breaks = new Set(spec.breaks ?? []);
   if (spec.below) {
     const { values, level, color } = spec.below;
     ctx.fillStyle = color;
     for (let j = 0; j + 1 < values.length; j++) {
-      if (values[j] >= level && values[j + 1] >= level) continue;
+      if (breaks.has(j + 1) || (values[j] >= level && values[j + 1] >= level)) continue;
       const a = Math.min(values[j], level);
       const b = Math.min(values[j + 1], level);
       ctx.beginPath();
@@ -127,9 +132,20 @@ export function drawPlot(ctx: CanvasRenderingContext2D, w: number, h: number, sp
     ctx.globalAlpha = s.alpha ?? 1;
     ctx.lineWidth = s.width ?? 1.5;
     ctx.setLineDash(s.dash ?? []);
+    ctx.fillStyle = s.color;
     ctx.beginPath();
-    s.values.forEach((v, j) => (j ? ctx.lineTo(X(spec.x[j]), Y(v)) : ctx.moveTo(X(spec.x[j]), Y(v))));
-    ctx.stroke();
+    if (s.dots) {
+      const every = Math.max(1, Math.ceil(s.values.length / 128));
+      s.values.forEach((v, j) => {
+        if (j % every) return;
+        ctx.moveTo(X(spec.x[j]) + 1.5, Y(v));
+        ctx.arc(X(spec.x[j]), Y(v), 1.5, 0, Math.PI * 2);
+      });
+      ctx.fill();
+    } else {
+      s.values.forEach((v, j) => (j && !breaks.has(j) ? ctx.lineTo(X(spec.x[j]), Y(v)) : ctx.moveTo(X(spec.x[j]), Y(v))));
+      ctx.stroke();
+    }
     ctx.setLineDash([]);
     ctx.globalAlpha = 1;
   }

@@ -19,14 +19,15 @@ import {
 } from '../math/noise';
 import type { Params } from '../params/schema';
 
-import { DEFAULT_LAB_LINE, type LabLine } from './lab-line';
+import { DEFAULT_LAB_LINE, type PlaneLine } from './lab-line';
 
-export { DEFAULT_LAB_LINE, type LabLine } from './lab-line';
+export { DEFAULT_LAB_LINE, type LabLine, type PlaneLine } from './lab-line';
 
 /** The sampled series (patina.lab()). */
 export interface LabSeries {
-  /** distance from the line's start, in noise-space units (after noise scale) */
+  /** position of each sample along the line: noise-space units from its start (`xUnit` 'noise', the plane line) or canvas CSS px from its start (`xUnit` 'px', a line on the model) */
   x: number[];
+  xUnit: 'noise' | 'px';
   /** octaves[i][j] = a_i · cnoise(f_i · p_j): each octave already multiplied by its amplitude (no band-limit weight) */
   octaves: number[][];
   /** Σ_i octaves[i][j] (the fragment shader's octave loop, without band-limiting) */
@@ -37,15 +38,35 @@ export interface LabSeries {
   marble: number[];
   /** the bump height h = min(threshold, f) of the bump's fractal f (f itself when the threshold is off) */
   height: number[];
+  /** Σ_i w_i(footprints[j]) · octaves[i][j]: the fBm the shader computes with band-limiting at each sample's own pixel */
+  bandLimited: number[];
   /** band-limit weight of each octave at `footprint` (all 1 when band-limiting is off or footprint is 0) */
   weights: number[];
   /** frequency and amplitude of each octave */
   frequencies: number[];
   amplitudes: number[];
-  /** pixel size in noise space used for `weights` (0: none given) */
+  /** pixel size in noise space used for `weights` (0: band-limiting off or no pixel) */
   footprint: number;
+  /** where `footprint` was taken: at the pointer's pixel on the model, or at the camera's target (the plane line, or no pointer) */
+  footprintAt: 'pointer' | 'centre';
+  /** that pixel, canvas CSS px (null for 'centre') */
+  footprintPixel: [number, number] | null;
+  /** each sample's own pixel size in noise space (the plane line: `footprint` for all) */
+  footprints: number[];
   /** the sample points in noise space */
   points: [number, number, number][];
+  /** each sample's canvas pixel (CSS px) on a line on the model; empty for the plane line */
+  pixels: [number, number][];
+  /** indices j where the line leaves the model and comes back: sample j does not follow j − 1 */
+  breaks: number[];
+  /** the line's length in noise space (a line on the model: summed between neighbouring samples, not across breaks) */
+  length: number;
+  /** 'plane': computed along the central-plane segment; 'surface': at the pixels of the model the line crosses, read from the GPU */
+  source: 'plane' | 'surface';
+  /** a line on the model: the GPU's own fBm, turbulence and marble at each sample (band-limited, and the fast noise's values when noiseQuality is fast) */
+  gpu: { fbm: number[]; turbulence: number[]; marble: number[] } | null;
+  /** why a line on the model has no samples (it misses the model, or no layer reads the noise), else null */
+  note: string | null;
 }
 
 export interface LabSeriesOptions {
@@ -130,42 +151,93 @@ export function clampedHeight(f: number, p: Readonly<Params>): number {
   return p.bumpThresholdOn ? Math.min(p.bumpThreshold, f) : f;
 }
 
-/** The series along `line` for the parameters `p`. */
-export function labSeries(p: Readonly<Params>, line: LabLine = DEFAULT_LAB_LINE, options: LabSeriesOptions = {}): LabSeries {
-  const n = Math.max(2, Math.trunc(options.samples ?? 256));
-  const time = options.time ?? 0;
-  const footprint = p.bandLimit ? Math.max(0, options.footprint ?? 0) : 0;
+/** One sample to evaluate: its noise-space point, its place along the line and its own pixel size in noise space. */
+export interface LabSample {
+  point: [number, number, number];
+  x: number;
+  footprint: number;
+  pixel?: [number, number];
+  gpu?: { fbm: number; turbulence: number; marble: number };
+}
+
+/** How the series was sampled (the fields labSeries and the surface probe fill in). */
+export interface LabSampling {
+  xUnit: LabSeries['xUnit'];
+  source: LabSeries['source'];
+  /** pixel size in noise space for `weights` */
+  footprint: number;
+  footprintAt: LabSeries['footprintAt'];
+  footprintPixel: [number, number] | null;
+  breaks: number[];
+  length: number;
+  note?: string | null;
+}
+
+/** The octave stack, sums, bump height and band-limited fBm at `samples` for the parameters `p`. */
+export function seriesFromSamples(p: Readonly<Params>, samples: readonly LabSample[], sampling: LabSampling): LabSeries {
+  const limit = p.bandLimit;
   const o = fractalOptions(p);
   const m = marbleOptions(p);
   const { frequencies, amplitudes } = octaveLadder(o);
+  const weightsAt = (footprint: number): number[] => frequencies.map((f) => (limit && footprint > 0 ? octaveWeight(f, footprint) : 1));
+  const footprint = limit ? Math.max(0, sampling.footprint) : 0;
+  const withGpu = samples.length > 0 && samples.every((s) => s.gpu);
   const series: LabSeries = {
-    x: [], octaves: frequencies.map(() => []), fbm: [], turbulence: [], marble: [], height: [],
-    weights: frequencies.map((f) => (footprint > 0 ? octaveWeight(f, footprint) : 1)),
-    frequencies, amplitudes, footprint, points: [],
+    x: [], xUnit: sampling.xUnit, octaves: frequencies.map(() => []), fbm: [], turbulence: [], marble: [], height: [], bandLimited: [],
+    weights: weightsAt(footprint), frequencies, amplitudes, footprint,
+    footprintAt: sampling.footprintAt, footprintPixel: sampling.footprintPixel, footprints: [],
+    points: [], pixels: [], breaks: sampling.breaks, length: sampling.length, source: sampling.source,
+    gpu: withGpu ? { fbm: [], turbulence: [], marble: [] } : null, note: sampling.note ?? null,
   };
-  const start = noiseSpacePoint(line.a, p, time, options.bounds);
-  for (let j = 0; j < n; j++) {
-    const t = j / (n - 1);
-    const q: Vec3Tuple = [0, 1, 2].map((k) => line.a[k] + (line.b[k] - line.a[k]) * t) as unknown as Vec3Tuple;
-    const pt = noiseSpacePoint(q, p, time, options.bounds);
+  for (const sample of samples) {
+    const pt = sample.point;
     const terms = octaveTerms(pt[0], pt[1], pt[2], o);
+    const w = weightsAt(limit ? sample.footprint : 0);
     let fbm = 0;
     let turbulence = 0;
+    let limited = 0;
     terms.forEach((v, i) => {
       series.octaves[i].push(v);
       fbm += v;
       turbulence += Math.abs(v);
+      limited += w[i] * v;
     });
     const marble = marbleValue(fbm, pt[0], pt[1], pt[2], m);
     const f = p.bumpFractal === 'fbm' ? fbm : p.bumpFractal === 'marble' ? marble : turbulence;
-    series.x.push(Math.hypot(pt[0] - start[0], pt[1] - start[1], pt[2] - start[2]));
+    series.x.push(sample.x);
     series.points.push(pt);
+    series.footprints.push(limit ? sample.footprint : 0);
+    if (sample.pixel) series.pixels.push(sample.pixel);
     series.fbm.push(fbm);
     series.turbulence.push(turbulence);
     series.marble.push(marble);
     series.height.push(clampedHeight(f, p));
+    series.bandLimited.push(limited);
+    if (series.gpu && sample.gpu) {
+      series.gpu.fbm.push(sample.gpu.fbm);
+      series.gpu.turbulence.push(sample.gpu.turbulence);
+      series.gpu.marble.push(sample.gpu.marble);
+    }
   }
   return series;
+}
+
+/** The series along the central-plane segment `line` for the parameters `p`. */
+export function labSeries(p: Readonly<Params>, line: PlaneLine = DEFAULT_LAB_LINE, options: LabSeriesOptions = {}): LabSeries {
+  const n = Math.max(2, Math.trunc(options.samples ?? 256));
+  const time = options.time ?? 0;
+  const footprint = Math.max(0, options.footprint ?? 0);
+  const start = noiseSpacePoint(line.a, p, time, options.bounds);
+  const samples: LabSample[] = [];
+  for (let j = 0; j < n; j++) {
+    const t = j / (n - 1);
+    const q: Vec3Tuple = [0, 1, 2].map((k) => line.a[k] + (line.b[k] - line.a[k]) * t) as unknown as Vec3Tuple;
+    const point = noiseSpacePoint(q, p, time, options.bounds);
+    samples.push({ point, x: Math.hypot(point[0] - start[0], point[1] - start[1], point[2] - start[2]), footprint });
+  }
+  return seriesFromSamples(p, samples, {
+    xUnit: 'noise', source: 'plane', footprint, footprintAt: 'centre', footprintPixel: null, breaks: [], length: samples[n - 1].x,
+  });
 }
 
 /**
@@ -183,7 +255,7 @@ export function centreFootprint(distance: number, fovYDegrees: number, heightDev
 // ---- the line picker's keyboard moves ------------------------------------------------------
 
 /** The line turned by `angle` (radians, counter-clockwise) about its middle and moved by `offset` along its left normal, on the central plane. */
-export function transformLine(line: LabLine, angle: number, offset: number): LabLine {
+export function transformLine(line: PlaneLine, angle: number, offset: number): PlaneLine {
   const mx = (line.a[0] + line.b[0]) / 2;
   const my = (line.a[1] + line.b[1]) / 2;
   const dx = (line.b[0] - line.a[0]) / 2;

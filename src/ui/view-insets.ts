@@ -23,6 +23,14 @@ export function coveredRight(panel: Rect | null, canvas: Rect): number {
   return Math.max(0, canvas.right - panel.left);
 }
 
+/** CSS pixels of `canvas` covered on the left by a panel at `panel` (the noise lab): only one in the canvas' left half counts. */
+export function coveredLeft(panel: Rect | null, canvas: Rect): number {
+  if (!panel || panel.width <= 0 || panel.height <= 0 || canvas.width <= 0) return 0;
+  if (panel.right > canvas.left + canvas.width / 2) return 0;
+  if (panel.bottom <= canvas.top || panel.top >= canvas.bottom) return 0;
+  return Math.max(0, panel.right - canvas.left);
+}
+
 /**
  * CSS pixels of `canvas` covered at the top by a toolbar at `toolbar`, counted only beside a side
  * panel (a desktop layout): on a phone the toolbar and the bottom sheet leave the framing alone.

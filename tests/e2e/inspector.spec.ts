@@ -139,6 +139,7 @@ test('a click on the canvas inspects that pixel (a drag orbits instead)', async 
   await boot(page, 'model=sphere');
   await waitIdle(page);
   await page.locator('#inspect-toggle').click();
+  await expect(page.locator('.inspector-crosshair')).toBeFocused(); // the inspector's chunk has loaded and listens
   const box = (await page.locator('#view').boundingBox())!;
   await page.mouse.click(box.x + 300, box.y + 380);
   await expect(page.locator('.inspector-card h2')).toHaveText('Pixel 300, 380');

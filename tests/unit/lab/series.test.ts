@@ -16,7 +16,9 @@ import {
   marbleOptions,
   noiseSpacePoint,
   octaveTerms,
+  seriesFromSamples,
   valueNoise1D,
+  type LabSample,
 } from '../../../src/lab/series';
 
 const params = (over: Partial<Params> = {}): Params => ({ ...defaults(), ...over });
@@ -79,6 +81,45 @@ describe('labSeries', () => {
     const t = octaveTerms(0.3, -0.2, 0.7, o);
     expect(t.reduce((a, b) => a + b, 0)).toBeCloseTo(fbm(0.3, -0.2, 0.7, o), 12);
     expect(t.reduce((a, b) => a + b, 0)).not.toBeCloseTo(fbm(0.3, -0.2, 0.7, fractalOptions(params())), 3);
+  });
+});
+
+describe('seriesFromSamples (a line on the model)', () => {
+  const sampling = { xUnit: 'px' as const, source: 'surface' as const, footprint: 0.004, footprintAt: 'pointer' as const, footprintPixel: [10, 20] as [number, number], breaks: [2], length: 1 };
+  const samples: LabSample[] = [
+    { point: [0.1, 0.2, 0.3], x: 0, footprint: 0.001, pixel: [0, 20] },
+    { point: [0.12, 0.2, 0.31], x: 3, footprint: 0.01, pixel: [3, 20] },
+    { point: [0.5, -0.2, 0.1], x: 30, footprint: 0.05, pixel: [30, 20] },
+  ];
+
+  it('band-limits each sample at its own footprint, and takes the weights at the pointer’s footprint', () => {
+    const p = params({ octaves: 6, bandLimit: true });
+    const s = seriesFromSamples(p, samples, sampling);
+    const o = fractalOptions(p);
+    samples.forEach((sample, j) => {
+      const [x, y, z] = sample.point;
+      expect(s.fbm[j]).toBeCloseTo(fbm(x, y, z, o), 12);
+      const limited = s.frequencies.reduce((sum, f, i) => sum + octaveWeight(f, sample.footprint) * s.octaves[i][j], 0);
+      expect(s.bandLimited[j]).toBeCloseTo(limited, 12);
+    });
+    // A coarse pixel (0.05) drops fine octaves that a fine one (0.001) keeps.
+    expect(Math.abs(s.bandLimited[2] - s.fbm[2])).toBeGreaterThan(Math.abs(s.bandLimited[0] - s.fbm[0]));
+    s.frequencies.forEach((f, i) => expect(s.weights[i]).toBe(octaveWeight(f, 0.004)));
+    expect(s).toMatchObject({ xUnit: 'px', source: 'surface', footprintAt: 'pointer', footprintPixel: [10, 20], breaks: [2], x: [0, 3, 30] });
+    expect(s.pixels).toEqual([[0, 20], [3, 20], [30, 20]]);
+  });
+
+  it('ignores the footprints with band-limiting off: the band-limited fBm is the fBm', () => {
+    const s = seriesFromSamples(params({ bandLimit: false }), samples, sampling);
+    expect(s.bandLimited).toEqual(s.fbm);
+    expect(s.weights.every((w) => w === 1)).toBe(true);
+    expect(s.footprints).toEqual([0, 0, 0]);
+  });
+
+  it('carries the GPU values only when every sample has them', () => {
+    expect(seriesFromSamples(params(), samples, sampling).gpu).toBeNull();
+    const gpu = samples.map((s, j) => ({ ...s, gpu: { fbm: j, turbulence: 2 * j, marble: 3 * j } }));
+    expect(seriesFromSamples(params(), gpu, sampling).gpu).toEqual({ fbm: [0, 1, 2], turbulence: [0, 2, 4], marble: [0, 3, 6] });
   });
 });
 

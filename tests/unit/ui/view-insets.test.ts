@@ -1,7 +1,19 @@
 import { describe, expect, it } from 'vitest';
-import { coveredRight, coveredTop, type Rect } from '../../../src/ui/view-insets';
+import { coveredLeft, coveredRight, coveredTop, type Rect } from '../../../src/ui/view-insets';
 
 const rect = (left: number, top: number, width: number, height: number): Rect => ({ left, top, width, height, right: left + width, bottom: top + height });
+
+describe('coveredLeft', () => {
+  const canvas = rect(0, 0, 1100, 640);
+  it('counts a panel in the left half from the canvas edge to its right edge', () => {
+    expect(coveredLeft(rect(8, 84, 440, 500), canvas)).toBe(448);
+  });
+  it('ignores a panel reaching past the middle, a hidden one and one beside the canvas', () => {
+    expect(coveredLeft(rect(8, 84, 600, 500), canvas)).toBe(0);
+    expect(coveredLeft(null, canvas)).toBe(0);
+    expect(coveredLeft(rect(8, 700, 440, 100), canvas)).toBe(0);
+  });
+});
 
 describe('coveredRight', () => {
   const canvas = rect(0, 0, 1100, 640);
