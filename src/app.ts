@@ -25,6 +25,7 @@ import { ModelMaskData } from './render/model-mask-data';
 import type { MeshMaskStatus } from './render/mesh-masks';
 import type { ExportedMaterial, ExportResult } from './export/glb-export';
 import { userHeightErrors } from './render/user-height';
+import { LIGHT_VIEW_DEBUG_VIEWS } from './render/lazy-shader-files';
 import { checkHeightSource, type HeightResult } from './params/height-source';
 
 export type AppState = 'loading' | 'ready' | 'error';
@@ -172,6 +173,9 @@ export class App {
   private noiseVolume: NoiseVolume | null = null;
   /** The live height function's source in place of the bump's fractal (null: the built-in); only a source that compiled. */
   private userHeight: string | null = null;
+  /** The lighting teaching views' GLSL (a lazy chunk), loading or loaded; see ensureShaders. */
+  private lightViewShaders: Promise<void> | null = null;
+  private lightViewsReady = false;
   /** The animation runtime's lazy chunk, once a model with a rig needed it. */
   private deformModule: typeof import('./render/deform/deform-kit') | null = null;
   /** Seconds on the animation clock; advances only while something animates and play is on. */
@@ -372,9 +376,37 @@ export class App {
     }
   }
 
-  /** Draws one frame synchronously into the canvas. */
+  /**
+   * Loads the lazy GLSL that `params` draws with (the lighting teaching views: debugView brdf-d …
+   * light-contribution), so a frame never compiles without it. Null when nothing is left to load.
+   */
+  ensureShaders(params: Readonly<Params>): Promise<void> | null {
+    if (this.lightViewsReady || !LIGHT_VIEW_DEBUG_VIEWS.has(String(params.debugView))) return null;
+    if (!this.lightViewShaders) {
+      this.busy++;
+      this.lightViewShaders = import('./render/light-view-shaders').then(
+        () => undefined,
+        (e: unknown) => console.error('the lighting views could not be loaded', e), // the frame then reports the #error
+      ).finally(() => {
+        this.lightViewsReady = true;
+        this.busy--;
+        this.requestRender();
+      });
+    }
+    return this.lightViewShaders;
+  }
+
+  /** Whether a frame of the store's (and the split's) parameters would wait for lazy GLSL (ensureShaders). */
+  private awaitsShaders(): boolean {
+    if (this.lightViewsReady) return false;
+    const sides = this.split ? [this.store.peek(), this.split.params] : [this.store.peek()];
+    for (const side of sides) void this.ensureShaders(side);
+    return this.lightViewShaders !== null && !this.lightViewsReady;
+  }
+
+  /** Draws one frame synchronously into the canvas (or none yet while its lazy GLSL loads: it redraws then). */
   drawNow(): void {
-    if (this.lost) return;
+    if (this.lost || this.awaitsShaders()) return;
     const t0 = performance.now();
     this.resize();
     const stats = this.drawScene(this.canvas.width, this.canvas.height);
@@ -616,6 +648,8 @@ export class App {
   /** PNG of the current view rendered off-screen at `scale` × the canvas size. */
   async screenshot(scale = 1): Promise<Blob> {
     await this.settleMaskData();
+    await this.ensureShaders(this.store.peek());
+    if (this.split) await this.ensureShaders(this.split.params);
     const w = Math.round(this.canvas.width * scale);
     const h = Math.round(this.canvas.height * scale);
     return readPixelsToPng(this.gl, w, h, (width, height) => {

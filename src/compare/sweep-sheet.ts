@@ -217,6 +217,11 @@ export class SweepSheet {
       const cell = this.cells[i];
       if (!cell) return;
       const params = { ...this.store.peek(), ...cell.values } as Params;
+      const loading = this.app.ensureShaders(params); // a lighting view's lazy GLSL
+      if (loading) {
+        void loading.then(() => void (this.raf ||= requestAnimationFrame(() => this.drawTile())));
+        return;
+      }
       try {
         const image = this.app.renderImage(params, this.tilePx.width, this.tilePx.height, { insets: false });
         this.canvases[i].getContext('2d')!.putImageData(image, 0, 0);

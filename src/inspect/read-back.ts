@@ -6,6 +6,7 @@
 
 import type { MeshPass, Renderer, Frame } from '../render/renderer';
 import { INSPECT_PAGES, INSPECT_SLOTS, SLOTS_PER_PAGE } from './layout';
+import './inspect-shaders'; // registers the INSPECT pass before it compiles
 
 /** The slots of the 3×3 pixels around the inspected one: `slots[j * 3 + i]` is pixel (x − 1 + i, y − 1 + j) in GL rows (bottom-up). */
 export interface InspectPixels {

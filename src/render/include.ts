@@ -3,6 +3,7 @@
 // path → text table, so it runs in unit tests without a browser.
 
 import type { ShaderSource, SourceLine } from '../gl/program';
+import { LAZY_SHADER_FILES } from './lazy-shader-files';
 
 export class IncludeError extends Error {
   constructor(message: string) {
@@ -20,6 +21,12 @@ export function resolveIncludes(entry: string, sources: Readonly<Record<string, 
 
   const visit = (file: string, stack: string[]): void => {
     const text = sources[file];
+    if (text === undefined && file in LAZY_SHADER_FILES) {
+      // Not loaded yet: only a variant whose #if reaches this line fails, and it says why.
+      lines.push(`#error ${file} is not loaded: ${LAZY_SHADER_FILES[file]} registers it`);
+      lineMap.push({ file, line: 1 });
+      return;
+    }
     if (text === undefined) {
       const from = stack.length ? ` (included from ${stack[stack.length - 1]})` : '';
       throw new IncludeError(`shader file not found: ${file}${from}`);

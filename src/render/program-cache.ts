@@ -33,21 +33,37 @@ export class Program {
 export class ProgramCache {
   private programs = new Map<string, Program | ShaderError>();
   private sourceCache = new Map<string, ShaderSource>();
+  /** How many library files the cached sources were resolved with: lazy chunks add files (registerShaderSources). */
+  private libraryFiles: number;
 
   constructor(
     private gl: WebGL2RenderingContext,
     private sources: Readonly<Record<string, string>>,
-  ) {}
+  ) {
+    this.libraryFiles = Object.keys(sources).length;
+  }
 
   /** The program for a variant, or the ShaderError that stops it from compiling; `chunks` replace library files (path → text). */
   get(vs: string, fs: string, defines: Defines, chunks?: Readonly<Record<string, string>>): Program | ShaderError {
     const key = variantKey(vs, fs, defines);
     let p = this.programs.get(key);
+    if (p instanceof ShaderError && this.libraryGrew()) p = undefined; // it may have missed a lazy chunk
     if (!p) {
+      this.libraryGrew();
       p = this.build(vs, fs, defines, chunks);
       this.programs.set(key, p);
     }
     return p;
+  }
+
+  /** Forgets the resolved sources once a lazy chunk has added library files; true if it did. */
+  private libraryGrew(): boolean {
+    const files = Object.keys(this.sources).length;
+    if (files === this.libraryFiles) return false;
+    this.libraryFiles = files;
+    this.sourceCache.clear();
+    for (const [key, p] of this.programs) if (p instanceof ShaderError) this.programs.delete(key);
+    return true;
   }
 
   get size(): number {

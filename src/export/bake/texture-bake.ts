@@ -8,6 +8,7 @@
 import type { ShaderError } from '../../gl/program';
 import { createGeometry, deleteGeometry, type AttributeData, type Geometry } from '../../gl/geometry';
 import type { ProgramCache } from '../../render/program-cache';
+import './bake-shaders'; // registers the bake's entry points before they compile
 
 export const BAKE_NORMAL_VS = 'entry/bake-normal.vert.glsl';
 export const BAKE_NORMAL_FS = 'entry/bake-normal.frag.glsl';

@@ -38,7 +38,11 @@ precision highp float;
 #include "material/debug-views.glsl"
 #include "masks/placement.glsl"
 #include "masks/mask-views.glsl"
+#if !defined(BAKE) && (DEBUG_VIEW == DEBUG_VIEW_BRDF_D || DEBUG_VIEW == DEBUG_VIEW_BRDF_G || DEBUG_VIEW == DEBUG_VIEW_BRDF_F || DEBUG_VIEW == DEBUG_VIEW_BRDF_KD || DEBUG_VIEW == DEBUG_VIEW_DIFFUSE || DEBUG_VIEW == DEBUG_VIEW_SPECULAR || DEBUG_VIEW == DEBUG_VIEW_LIGHT_CONTRIBUTION)
+// A lighting teaching view; its chunk is lazy: src/render/light-view-shaders.ts registers it.
+#define LIGHT_VIEW
 #include "lighting/light-views.glsl"
+#endif
 #endif
 
 in vec3 v_worldPosition;
@@ -202,7 +206,18 @@ void bakeTargets(SurfacePoint s, vec3 emission, float alpha) {
   bakeNormal = vec4(s.N, 1.0);
 }
 #endif
+#ifdef INSPECT
+// A lazy chunk: src/inspect/inspect-shaders.ts registers it.
 #include "inspect/inspect-pass.glsl"
+#else
+// The inspector's records cost nothing outside its pass.
+#define inspectRecordSurface(s)
+#define inspectRecordField(p, footprint, np, field)
+#define inspectRecordHeight(f, height, threshold)
+#define inspectRecordLayers(field, l, m)
+#define inspectRecordRelief(relief)
+#define inspectRecordShaded(s, ambient, color, alpha)
+#endif
 
 // ---- The varyings and uniforms, gathered for the chunks ----------------------------------
 

@@ -14,7 +14,9 @@
 //   inspectEnd()                            adds each octave (frequency, amplitude, band-limit
 //                                           weight, noise value) and each light's Cook-Torrance
 //                                           terms (brdf/terms.glsl), then writes the page
-// Without INSPECT the recorders are empty macros of the same names, so the lit variants are unchanged.
+// Without INSPECT the recorders are empty macros of the same names (entry/mesh.frag.glsl, which
+// includes this chunk only with INSPECT), so the lit variants are unchanged. Not in the first-paint
+// library: src/inspect/inspect-shaders.ts registers it.
 // The slot numbers are mirrored by src/inspect/layout.ts (tests/unit/inspect/layout.test.ts
 // checks they agree).
 
@@ -199,14 +201,5 @@ void inspectEnd() {
 }
 
 #endif // INSPECT
-
-#ifndef INSPECT
-#define inspectRecordSurface(s)
-#define inspectRecordField(p, footprint, np, field)
-#define inspectRecordHeight(f, height, threshold)
-#define inspectRecordLayers(field, l, m)
-#define inspectRecordRelief(relief)
-#define inspectRecordShaded(s, ambient, color, alpha)
-#endif
 
 #endif

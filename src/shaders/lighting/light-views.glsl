@@ -11,6 +11,8 @@
 //     DEBUG_VIEW_SPECULAR Σ_lights D G F / (4 NdotV NdotL) NdotL · radiance, the same way
 //     DEBUG_VIEW_LIGHT_CONTRIBUTION  that light's diffuse + specular, the same way
 //   A light that is off shows black. The terms are Cook-Torrance's under any `shading`.
+//   Included only when LIGHT_VIEW is defined (entry/mesh.frag.glsl); not in the first-paint
+//   library: src/render/light-view-shaders.ts registers it.
 // Reference: brdf/terms.glsl; the debug channels of KhronosGroup/glTF-Sample-Viewer.
 
 #ifndef LIGHTING_LIGHT_VIEWS_GLSL
@@ -20,10 +22,6 @@
 #include "common/color.glsl"
 #include "common/tonemap.glsl"
 #include "lighting/point-lights.glsl"
-
-#if DEBUG_VIEW == DEBUG_VIEW_BRDF_D || DEBUG_VIEW == DEBUG_VIEW_BRDF_G || DEBUG_VIEW == DEBUG_VIEW_BRDF_F || DEBUG_VIEW == DEBUG_VIEW_BRDF_KD || DEBUG_VIEW == DEBUG_VIEW_DIFFUSE || DEBUG_VIEW == DEBUG_VIEW_SPECULAR || DEBUG_VIEW == DEBUG_VIEW_LIGHT_CONTRIBUTION
-#define LIGHT_VIEW
-#endif
 
 vec3 lightViewColor(SurfacePoint s, bool lightOn[LIGHT_COUNT], vec3 lightPosition[LIGHT_COUNT],
                     vec3 lightColor[LIGHT_COUNT], float lightIntensity[LIGHT_COUNT], int light, float exposure) {

@@ -1,6 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import { resolveIncludes } from '../../../src/render/include';
 import { SHADER_SOURCES } from '../../../src/render/shader-sources';
+// The lazy chunks' GLSL (registered on import) is shipped too: checked here with the rest.
+import '../../../src/export/bake/bake-shaders';
+import '../../../src/inspect/inspect-shaders';
+import '../../../src/render/light-view-shaders';
 
 // What the bundle ships is exactly what the app's entry points can reach: no chunk that no
 // entry point includes, no function that no entry point calls. Test-only GLSL lives in tests/glsl.
