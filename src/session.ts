@@ -161,7 +161,7 @@ export class Session {
    */
   async exportShader(): Promise<string> {
     const { exportShader } = await import('./export/shader-export');
-    return exportShader(this.store.get(), { model: this.modelRef ?? this.app.modelName, preset: this.presetId, bounds: this.app.modelBounds });
+    return exportShader(this.store.get(), { model: this.modelRef ?? this.app.modelName, preset: this.presetId, bounds: this.app.modelBounds, userHeight: this.app.heightSource });
   }
 
   fileName(kind: 'png' | 'json' | 'glsl' | 'glb', scale = 1): string {

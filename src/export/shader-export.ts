@@ -20,6 +20,7 @@ import { ENUM_CONSTANTS } from '../render/enum-defines';
 import { frameUniforms, paramDefines, type FrameUniform } from '../render/uniforms';
 import { withDerivedDefines } from '../render/procedural-defines';
 import type { Defines } from '../render/program-cache';
+import { userHeightChunks, userHeightDefines } from '../render/user-height';
 import { declarations, identifiers, reachable, type Declaration } from './glsl-prune';
 
 /** The export's own GLSL (src/shaders/export/), kept out of the renderer's SHADER_SOURCES and so out of first paint. */
@@ -40,6 +41,8 @@ export interface ShaderExportContext {
   readonly preset?: string | null;
   /** the model's bounding sphere in its file's units (Asset.bounds, patina.info().bounds) */
   readonly bounds?: { readonly center: readonly number[]; readonly radius: number } | null;
+  /** the live height function on screen (patina.setHeight), exported in place of the built-in fractal; null: the built-in */
+  readonly userHeight?: string | null;
 }
 
 // ---- what the chunks are and where their formulas come from --------------------------------------
@@ -58,6 +61,8 @@ export const FILE_NOTES: Readonly<Record<string, string>> = {
   'bump/perturb.glsl': "bump by gradient N' = normalize(N - s(g - (g.N)N)): S. Gustavson & I. McEwan, psrdnoise (2022); M. Mikkelsen, \"Bump Mapping Unparametrized Surfaces on the GPU\" (2010)",
   'bump/procedural-bump.glsl': "the bump's threshold and invert (thesis 3.2.2-3.2.3)",
   'export/patina-surface.glsl': "the entry functions: the steps of Patina's mesh.frag.glsl main()",
+  'bump/user-height.glsl': "the live height function's scope: the Noise parameters as globals, cnoise, bandWeight, fbm, turbulence, marble; its gradient by central differences (Patina)",
+  'user/height.glsl': 'the live height function, as written in Patina (patina.setHeight, the Height function editor)',
 };
 
 const THESIS = 'B. F. D. Fragoso, "Aplicação de textura e bump procedural em superfícies" (Application of procedural texture and bump on surfaces), final-year project report, PUC-Rio, 2019';
@@ -90,8 +95,8 @@ function exportParams(params: Readonly<Params>): Params {
 }
 
 /** The defines the export's chunk is preprocessed with: the renderer's for these parameters, without the mesh's. */
-export function exportDefines(params: Readonly<Params>): Defines {
-  const d = withDerivedDefines(paramDefines(exportParams(params)));
+export function exportDefines(params: Readonly<Params>, userHeight: string | null = null): Defines {
+  const d = withDerivedDefines({ ...paramDefines(exportParams(params)), ...userHeightDefines(userHeight) });
   for (const k of Object.keys(d)) if (/^(DEBUG_VIEW|PLACEMENT_|HAS_MESH_MASKS|[A-Z]+_MASK_|MASK_HEIGHT_FROM)/.test(k)) delete d[k];
   return { ...ENUM_CONSTANTS, ...d };
 }
@@ -134,9 +139,9 @@ interface Assembled {
   readonly consts: readonly string[];
 }
 
-function assemble(params: Readonly<Params>): Assembled {
-  const sources = { ...SHADER_SOURCES, ...EXPORT_SOURCES };
-  const plain = preprocess(resolveIncludes(EXPORT_ENTRY, sources), exportDefines(params));
+function assemble(params: Readonly<Params>, userHeight: string | null): Assembled {
+  const sources = { ...SHADER_SOURCES, ...EXPORT_SOURCES, ...userHeightChunks(userHeight) };
+  const plain = preprocess(resolveIncludes(EXPORT_ENTRY, sources), exportDefines(params, userHeight));
   const kept = reachable(declarations(plain), EXPORT_ROOTS);
   const declared = new Set(kept.map((d) => d.name));
   const consts = [...new Set(kept.flatMap((d) => [...identifiers(d.text)]))].filter((n) => n.startsWith('PATINA_') && !declared.has(n));
@@ -152,13 +157,13 @@ function nonDefaults(params: Readonly<Params>): string {
 
 const FRACTAL_NAMES: Readonly<Record<string, string>> = { turbulence: 'turbulence', fbm: 'fBm', marble: 'marble' };
 
-function layerSummary(params: Readonly<Params>): string[] {
+function layerSummary(params: Readonly<Params>, userHeight: string | null): string[] {
   const on: string[] = [];
   if (params.dirtOn) on.push(`dirt (${FRACTAL_NAMES[params.dirtFractal]}, amount ${params.dirtAmount})`);
   if (params.roughnessNoiseOn) on.push(`worn roughness (${FRACTAL_NAMES[params.roughnessFractal]}, towards ${params.roughnessTarget})`);
   if (params.albedoNoiseOn) on.push(`albedo noise (${FRACTAL_NAMES[params.albedoFractal]})`);
   if (params.metallicNoiseOn) on.push(`metallic noise (${FRACTAL_NAMES[params.metallicFractal]}, towards ${params.metallicTarget})`);
-  if (params.bumpOn) on.push(`bump (${FRACTAL_NAMES[params.bumpFractal]}, ${params.bumpThresholdOn ? `threshold ${params.bumpThreshold}` : 'no threshold'}, strength ${params.bumpStrength}${params.bumpInvert ? ', inverted' : ''})`);
+  if (params.bumpOn) on.push(`bump (${userHeight === null ? FRACTAL_NAMES[params.bumpFractal] : 'the live height function'}, ${params.bumpThresholdOn ? `threshold ${params.bumpThreshold}` : 'no threshold'}, strength ${params.bumpStrength}${params.bumpInvert ? ', inverted' : ''})`);
   if (params.reliefOn) on.push(`relief colour ${params.reliefColor}`);
   return on;
 }
@@ -216,7 +221,8 @@ function callingNotes(params: Readonly<Params>, context: ShaderExportContext): s
  * #version, no main, no precision statement, no uniform and no preprocessor directive.
  */
 export function exportShader(params: Readonly<Params>, context: ShaderExportContext = {}): string {
-  const { kept, consts } = assemble(params);
+  const userHeight = context.userHeight ?? null;
+  const { kept, consts } = assemble(params, userHeight);
   const byName = new Map(frameUniforms(params).map((u) => [constName(u.name), u]));
   const defs = new Map(PARAMS.filter((p) => p.uniform).map((p) => [constName(p.uniform!), p]));
   const constLines = consts.map((name) => {
@@ -241,7 +247,7 @@ export function exportShader(params: Readonly<Params>, context: ShaderExportCont
   }
 
   const summary = nonDefaults(params);
-  const layers = layerSummary(params);
+  const layers = layerSummary(params, userHeight);
   const where = [context.model ? `model ${context.model}` : null, context.preset ? `preset ${context.preset}` : null].filter(Boolean).join(', ');
   const comment = (lines: readonly string[]): string[] => lines.map((l) => (l ? `// ${l}` : '//'));
   const header = comment([
@@ -254,6 +260,13 @@ export function exportShader(params: Readonly<Params>, context: ShaderExportCont
     '  functions, the fractal sums, the layers and the bump. GLSL ES 3.00 (WebGL2): no #version, no main, no precision',
     "  statement, no uniform, no texture, no #define. Paste it into a fragment shader after the host's own declarations.",
     `  Layers on: ${layers.length ? layers.join('; ') : 'none (patinaSurface changes nothing; patinaHeight still gives the bump height)'}.`,
+    ...(userHeight === null
+      ? []
+      : [
+          "  Bump height f: the live height function written in Patina (user/height.glsl below, verbatim), not the built-in fractal;",
+          '  its scope (bump/user-height.glsl) adds the globals frequency, amplitude, persistence, lacunarity, marbleFrequency,',
+          '  marbleDistortion, seed, octaves and the functions height, cnoise(vec3), bandWeight, fbm, turbulence, marble.',
+        ]),
     `  Noise: ${params.octaves} octaves, frequency ${params.frequency}, seed ${params.noiseSeed}, noise space ${params.noiseSpace}; exact classic Perlin noise.`,
     '',
     'How to call it',

@@ -179,6 +179,12 @@ function difference(png: PNG, gpu: Float32Array, view: QuadView): Difference {
 
 const LINEAR_TO_SRGB = readFileSync(join(repoRoot, 'src/shaders/common/color.glsl'), 'utf8');
 
+/** A live height function (patina.setHeight) that uses the scope: cnoise, turbulence, a Noise parameter. */
+const USER_HEIGHT_SOURCE = 'float height(vec3 p) {\n  return 0.4 * abs(cnoise(p * 2.0)) - 0.25 * turbulence(p * lacunarity);\n}';
+
+/** No kink and no octave above the built-in's: the bumped normal is not thrown by the rasteriser's sub-pixel offsets (see below). */
+const SMOOTH_USER_HEIGHT_SOURCE = 'float height(vec3 p) {\n  return 0.3 * cnoise(p * 2.0) + 0.5 * fbm(p) - 0.2 * persistence;\n}';
+
 test('the exported chunk compiles in WebGL2 for the variants that change its code', async ({ page }) => {
   await boot(page);
   const variants: Partial<Params>[] = [
@@ -187,11 +193,15 @@ test('the exported chunk compiles in WebGL2 for the variants that change its cod
     { noiseSpace: 'world', bandLimit: false, octaves: 8, bumpOn: true, bumpFractal: 'marble', marbleAxis: 'y', noiseSeed: 999 },
     { noiseQuality: 'fast', bumpMethod: 'thesis', bumpOn: true, dirtOn: true, dirtMask: 'cavity' },
     {},
+    { bumpOn: true, reliefOn: true, bumpThreshold: 0.3 }, // with the live height function (USER_HEIGHT_SOURCE)
   ];
   const base = await page.evaluate(() => window.patina.get());
   const programs: GpuProgram[] = [];
   for (const [n, v] of variants.entries()) {
+    const userHeight = n === variants.length - 1 ? USER_HEIGHT_SOURCE : null;
+    expect((await page.evaluate((s) => window.patina.setHeight(s), userHeight)).errors).toEqual([]);
     const chunk = await setLook(page, base, v);
+    if (userHeight) expect(chunk).toContain('abs(cnoise(p * 2.0))');
     const uv = v.noiseSpace === 'uv';
     const surface = `patinaSurface(p, 0.5, ${uv ? 'p * 3.0, ' : ''}albedo, roughness, metallic, normal);`;
     programs.push({
@@ -217,7 +227,7 @@ test("the exported chunk reproduces the app's pipeline views of a flat quad", as
   const base = await page.evaluate(() => window.patina.get());
 
   // Each case: the look, the app's pipeline views, and the same views from the chunk.
-  const cases: { name: string; look: Partial<Params>; views: [Params['debugView'], string][] }[] = [
+  const cases: { name: string; look: Partial<Params>; views: [Params['debugView'], string][]; height?: string }[] = [
     {
       name: 'fBm (defaults, band-limited)',
       look: { bumpFractal: 'fbm', bumpThresholdOn: false },
@@ -240,12 +250,22 @@ test("the exported chunk reproduces the app's pipeline views of a flat quad", as
         ['normal', 'normal * 0.5 + 0.5'],
       ],
     },
+    {
+      name: 'the live height function (patina.setHeight), thresholded, with the bump',
+      look: { bumpOn: true, bumpThreshold: 0.2, bumpStrength: 0.3 },
+      height: SMOOTH_USER_HEIGHT_SOURCE,
+      views: [
+        ['height', 'vec3(clamp(patinaHeight(p) * 2.0 + 0.5, 0.0, 1.0))'],
+        ['normal', 'normal * 0.5 + 0.5'],
+      ],
+    },
   ];
 
   const shots: PNG[][] = [];
   const programs: GpuProgram[] = [];
   let control = '';
   for (const [n, c] of cases.entries()) {
+    expect((await page.evaluate((s) => window.patina.setHeight(s), c.height ?? null)).errors).toEqual([]);
     const chunk = await setLook(page, base, c.look);
     const pngs: PNG[] = [];
     for (const [debugView] of c.views) {

@@ -7,7 +7,9 @@
 //   void patinaSurface(vec3 p, float time, ...same...)      with the noise flow at `time` (s)
 //   float patinaHeight(vec3 p) / patinaHeight(vec3 p, float time)
 //                                        the bump height h = min(threshold, f(p)) (BUMP_FRACTAL,
-//                                        BUMP_THRESHOLD, BUMP_INVERT), whether the bump is on or not
+//                                        BUMP_THRESHOLD, BUMP_INVERT), whether the bump is on or not;
+//                                        with USER_HEIGHT, f is the live height function
+//                                        (bump/user-height.glsl with the user's user/height.glsl)
 //   With NOISE_SPACE_UV the surface functions take `vec3 position` after p (the surface point in
 //   the frame of `normal`): the uv gradient is not in surface units, so the bump goes through the
 //   screen derivatives of p and of the position (bump/perturb.glsl, as the app does).
@@ -72,8 +74,12 @@ MaterialLayers patinaLayers() {
 
 float patinaHeight(vec3 p, float time) {
   vec3 q = patinaNoisePoint(p, time);
+#ifdef USER_HEIGHT
+  return bumpHeight(vec4(userHeightValue(q, patinaNoiseParams(), noiseFootprint(q)), 0.0, 0.0, 0.0), bumpThreshold(PATINA_BUMP_THRESHOLD)).x;
+#else
   NoiseField field = noiseFieldValue(q, patinaNoiseParams(), noiseFootprint(q));
   return bumpHeight(fieldFractal(field, BUMP_FRACTAL), bumpThreshold(PATINA_BUMP_THRESHOLD)).x;
+#endif
 }
 
 float patinaHeight(vec3 p) {
@@ -99,7 +105,11 @@ void patinaSurface(vec3 p, float time, PATINA_POSITION_PARAMETER inout vec3 albe
   LayerMasks masks = everywhere(); // the placement masks need the mesh analysis: none here
   applyMaterialLayers(s, field, patinaLayers(), masks);
   float threshold = bumpThreshold(PATINA_BUMP_THRESHOLD);
+#ifdef USER_HEIGHT
+  vec4 heightSource = userHeightField(q, np, noiseFootprint(q)); // the live height function, as mesh.frag.glsl
+#else
   vec4 heightSource = fieldFractal(field, BUMP_FRACTAL);
+#endif
   vec4 height = bumpHeight(heightSource, threshold);
 #if defined(BUMP_LAYER) && NOISE_SPACE == NOISE_SPACE_UV
   s.N = normalize(mix(s.N, bumpNormalSurfaceGradient(s.N, position, dot(height.yzw, dFdx(q)), dot(height.yzw, dFdy(q)), PATINA_BUMP_STRENGTH), masks.bump));

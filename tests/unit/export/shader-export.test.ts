@@ -191,6 +191,41 @@ describe('floatLiteral', () => {
   });
 });
 
+describe('exportShader: the live height function', () => {
+  const source = 'float height(vec3 p) {\n  // ridges\n  return 1.0 - abs(cnoise(p * 2.0)) + 0.25 * turbulence(p);\n}';
+  const look2 = look({ bumpOn: true, reliefOn: true, bumpThreshold: 0.3 });
+  const text = exportShader(look2, { userHeight: source });
+  const code = codeOf(text);
+
+  it("carries the user's function verbatim, and its scope", () => {
+    expect(code).toContain('  return 1.0 - abs(cnoise(p * 2.0)) + 0.25 * turbulence(p);');
+    expect(code).toMatch(/^float height\(vec3 p\) \{$/m);
+    expect(text).toContain('// ---- user/height.glsl (Patina src/shaders)');
+    expect(text).toContain('// ---- bump/user-height.glsl (Patina src/shaders)');
+    expect(code).toMatch(/^float cnoise\(vec3 q\)/m);
+    expect(text).toContain('Bump height f: the live height function written in Patina');
+    expect(text).toContain('bump (the live height function, threshold 0.3');
+  });
+
+  it('the bump, the relief and patinaHeight read it instead of the built-in fractal', () => {
+    expect(body(code, 'patinaHeight')).toContain('userHeightValue(');
+    expect(body(code, 'patinaHeight')).not.toContain('fieldFractal(');
+    expect(body(code, 'patinaSurface')).toContain('userHeightField(');
+    expect(body(code, 'patinaSurface')).not.toContain('fieldFractal(');
+  });
+
+  it('stays free of directives and of the USER_HEIGHT define', () => {
+    expect(code).not.toMatch(/^\s*#/m);
+    expect(code).not.toContain('USER_HEIGHT');
+  });
+
+  it('without one (null) is the built-in export, and another source is another file', () => {
+    expect(exportShader(look2, { userHeight: null })).toBe(exportShader(look2));
+    expect(codeOf(exportShader(look2))).not.toContain('float height(vec3 p)');
+    expect(exportShader(look2, { userHeight: source.replace('2.0', '3.0') })).not.toBe(text);
+  });
+});
+
 describe('the export chunk (src/shaders/export)', () => {
   it('is not in the renderer\'s shader table (it ships with the lazy export module)', () => {
     expect(Object.keys(SHADER_SOURCES).filter((k) => k.startsWith('export/'))).toEqual([]);
