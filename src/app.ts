@@ -24,7 +24,7 @@ import { mat4 } from 'gl-matrix';
 import { ModelMaskData } from './render/model-mask-data';
 import type { MeshMaskStatus } from './render/mesh-masks';
 import type { ExportedMaterial, ExportResult } from './export/glb-export';
-import { userHeightErrors } from './render/user-height';
+import { userHeightDefines, userHeightErrors } from './render/user-height';
 import { LIGHT_VIEW_DEBUG_VIEWS } from './render/lazy-shader-files';
 import { checkHeightSource, type HeightResult } from './params/height-source';
 
@@ -491,11 +491,20 @@ export class App {
       if (errors.length) return { ok: false, errors };
       const params = this.store.peek();
       const failed = this.lost ? null : this.renderer.checkUserHeight(source, this.gpuModel, params, this.environmentFor(params), this.noiseVolumeFor(params));
-      if (failed) return { ok: false, errors: userHeightErrors(failed) };
+      if (failed) {
+        this.evictOldHeights();
+        return { ok: false, errors: userHeightErrors(failed) };
+      }
     }
     this.userHeight = source;
+    this.evictOldHeights();
     await this.nextFrame();
     return { ok: true, errors: [] };
+  }
+
+  /** Deletes the programs of height sources that are not live (tried and failed, or replaced): the cache stays bounded while one edits. */
+  private evictOldHeights(): void {
+    if (!this.lost) this.renderer.programs.evictUserHeights(userHeightDefines(this.userHeight).USER_HEIGHT ?? null);
   }
 
   /** Freezes the clock at `seconds` (the ?t= of shared links and tests) and redraws. */

@@ -13,6 +13,8 @@ export type Defines = Record<string, string | number | boolean>;
 
 export class Program {
   private locations = new Map<string, WebGLUniformLocation | null>();
+  /** Set once the cache has deleted the GL program (evictUserHeights): it must not be drawn with again. */
+  deleted = false;
   constructor(
     private gl: WebGL2RenderingContext,
     readonly handle: WebGLProgram,
@@ -32,6 +34,8 @@ export class Program {
 
 export class ProgramCache {
   private programs = new Map<string, Program | ShaderError>();
+  /** The USER_HEIGHT value of each variant compiled for a live height function (render/user-height.ts). */
+  private userHeightOf = new Map<string, string | number | boolean>();
   private sourceCache = new Map<string, ShaderSource>();
   /** How many library files the cached sources were resolved with: lazy chunks add files (registerShaderSources). */
   private libraryFiles: number;
@@ -52,6 +56,7 @@ export class ProgramCache {
       this.libraryGrew();
       p = this.build(vs, fs, defines, chunks);
       this.programs.set(key, p);
+      if (defines.USER_HEIGHT !== undefined && defines.USER_HEIGHT !== false) this.userHeightOf.set(key, defines.USER_HEIGHT);
     }
     return p;
   }
@@ -64,6 +69,30 @@ export class ProgramCache {
     this.sourceCache.clear();
     for (const [key, p] of this.programs) if (p instanceof ShaderError) this.programs.delete(key);
     return true;
+  }
+
+  /**
+   * Deletes every variant compiled for a live height function other than the one whose USER_HEIGHT
+   * value is `keep` (null: keeps only the built-in height's variants), with their resolved
+   * sources: a source that is no longer live is not drawn again, and each edit would otherwise
+   * leave a program set behind. Returns how many variants went.
+   */
+  evictUserHeights(keep: Defines[string] | null): number {
+    let evicted = 0;
+    for (const [key, value] of this.userHeightOf) {
+      if (value === keep) continue;
+      const p = this.programs.get(key);
+      if (p instanceof Program) {
+        this.gl.deleteProgram(p.handle);
+        p.deleted = true;
+      }
+      this.programs.delete(key);
+      this.userHeightOf.delete(key);
+      evicted++;
+    }
+    const kept = keep === null ? null : `:${keep}`;
+    for (const key of this.sourceCache.keys()) if (key.includes('|') && (kept === null || !key.endsWith(kept))) this.sourceCache.delete(key);
+    return evicted;
   }
 
   get size(): number {
@@ -93,5 +122,6 @@ export class ProgramCache {
   dispose(): void {
     for (const p of this.programs.values()) if (p instanceof Program) this.gl.deleteProgram(p.handle);
     this.programs.clear();
+    this.userHeightOf.clear();
   }
 }

@@ -362,12 +362,13 @@ export class Renderer {
     const ao = inputs.vertexAo?.mapFor(prim) ?? null;
     const key = `${inputs.definesKey}${ao ? '|ao' : ''}${prim.hasMeshMasks ? '|masks' : ''}${prim.deform ? `|${prim.deform.key}` : ''}`;
     const cached = this.chosen.get(prim);
-    if (cached?.definesKey === key && cached.program) return cached.program;
+    if (cached?.definesKey === key && cached.program && !cached.program.deleted) return cached.program;
     const p = this.programs.get(MESH_VS, MESH_FS, this.variant(prim, inputs.defines, ao), inputs.chunks);
     let program: Program | null;
     if (p instanceof ShaderError) {
       inputs.shaderError = p.message;
-      program = this.lastGood.get(prim) ?? null;
+      const good = this.lastGood.get(prim);
+      program = good && !good.deleted ? good : null; // an evicted height source's program is gone
       // Not memoised: the error must be reported by every frame that still asks for this variant.
       return program;
     }

@@ -81,6 +81,37 @@ test('a compile error names the user line and keeps the last picture; escapes ar
   expect(errors).toEqual([]);
 });
 
+test('old height sources leave the program cache: five edits keep it bounded, and the picture stays right', async ({ page }) => {
+  const errors = collectErrors(page);
+  await boot(page, BUMPED);
+  const programs = (): Promise<number> => page.evaluate(() => window.patina.info().programs);
+  const source = (k: number): string => `float height(vec3 p) {\n  return turbulence(p * ${k + 1}.0) - 0.2;\n}`;
+  const builtIn = await programs();
+  expect((await page.evaluate((s) => window.patina.setHeight(s), source(0))).ok).toBe(true);
+  await waitIdle(page);
+  const first = await screenshotPng(page);
+  const oneSource = (await programs()) - builtIn; // the variants one live source needs
+  expect(oneSource).toBeGreaterThan(0);
+  for (let k = 1; k < 5; k++) {
+    expect((await page.evaluate((s) => window.patina.setHeight(s), source(k))).ok).toBe(true);
+    await waitIdle(page);
+    expect(await programs(), `after source ${k + 1}`).toBe(builtIn + oneSource);
+  }
+  // A source that fails to compile leaves nothing behind either, and the live one stays drawn.
+  const live = await screenshotPng(page);
+  expect((await page.evaluate((s) => window.patina.setHeight(s), BROKEN)).ok).toBe(false);
+  expect(await programs()).toBe(builtIn + oneSource);
+  expect(diffFraction(await screenshotPng(page), live)).toBe(0);
+  // The first source again compiles afresh and gives its picture; the built-in is kept throughout.
+  expect((await page.evaluate((s) => window.patina.setHeight(s), source(0))).ok).toBe(true);
+  await waitIdle(page);
+  expect(diffFraction(await screenshotPng(page), first)).toBe(0);
+  await page.evaluate(() => window.patina.setHeight(null));
+  await waitIdle(page);
+  expect(await programs()).toBe(builtIn);
+  expect(errors).toEqual([]);
+});
+
 test('?height= carries the source, and the link written back decodes to it', async ({ page }) => {
   const source = HEIGHT_SNIPPETS.find((s) => s.id === 'corrosion')!.source;
   await boot(page, `${BUMPED}&debugView=normal&height=${encodeHeightParam(source)}`);
