@@ -226,6 +226,9 @@ async function boot(): Promise<void> {
   window.patina = createApi(app, store, s, ready, openComparisons, labLine);
   if (url.searchParams.has('compare') || url.searchParams.has('sweep')) void ready.then(async () => (await openComparisons()).openFromUrl(url.searchParams));
   if (withUi) {
+    // The comparisons chooser (a lazy chunk): the toolbar's Compare button.
+    const compareButton = document.getElementById('compare-open') as HTMLButtonElement;
+    compareButton.addEventListener('click', () => void import('./compare/compare-chooser').then((m) => m.toggleCompareChooser({ button: compareButton, store, session: s, comparisons: openComparisons, container: document.body })));
     // The noise lab (a lazy chunk): the toolbar button, and ?lab=1.
     installLabLauncher(
       { app, session: s, line: labLine, button: document.getElementById('lab-toggle') as HTMLButtonElement, container: document.body },

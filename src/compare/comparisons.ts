@@ -86,6 +86,11 @@ export class Comparisons {
     });
   }
 
+  /** Which comparison is open, if any (the toolbar's chooser offers to end it). */
+  get showing(): Kind | null {
+    return this.split ? 'compare' : this.sheet ? 'sweep' : null;
+  }
+
   /** The sheet's PNG (what its Save button downloads); null without a sheet. */
   async sweepPng(): Promise<Blob | null> {
     return this.sheet ? this.sheet.png() : null;

@@ -5,6 +5,7 @@ import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
 import { PNG } from 'pngjs';
 import { expectRefused } from './spec-errors';
+import { seriousViolationsIn } from './axe-util';
 import { boot, collectErrors, objectDiff, screenshotPng, waitIdle, GOLDEN_TOLERANCE } from './util';
 
 /** Columns [x0, x1) of an image. */
@@ -181,4 +182,61 @@ test('axe: the split view controls in the full app', async ({ page }) => {
   await expect(page.locator('.split-divider')).toBeVisible();
   const results = await new AxeBuilder({ page }).include('.split-view').analyze();
   expect(results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual([]);
+});
+
+test('the toolbar Compare chooser: keyboard, one parameter changed, a preset, a sweep with a refused spec, end, Escape; axe', async ({ page }) => {
+  const errors = collectErrors(page);
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await boot(page, 'model=sphere');
+  const button = page.locator('#compare-open');
+  await expect(button).toHaveAttribute('aria-expanded', 'false');
+  await button.focus();
+  await page.keyboard.press('Enter');
+  const chooser = page.getByRole('dialog', { name: 'Compare' });
+  await expect(chooser).toBeVisible();
+  await expect(button).toHaveAttribute('aria-expanded', 'true');
+  await expect(chooser.getByLabel('Preset')).toBeFocused();
+  expect(await seriousViolationsIn(page, '#compare-chooser', '#toolbar')).toEqual([]);
+
+  // One parameter changed, from the keyboard: the split view opens and the chooser gets out of the way.
+  const phong = chooser.getByRole('button', { name: 'shading: phong' });
+  await phong.focus();
+  await page.keyboard.press('Enter');
+  await expect(page.locator('.split-label-b')).toHaveText('B · shading = phong');
+  await expect(chooser).toHaveCount(0);
+  expect(new URL(page.url()).searchParams.get('compare')).toBe('shading:phong');
+
+  // A preset on side B.
+  await button.click();
+  await chooser.getByLabel('Preset').selectOption('fig12-phong');
+  await chooser.getByRole('button', { name: 'Compare with preset' }).click();
+  await expect(page.locator('.split-label-b')).toContainText('B · ');
+  expect(new URL(page.url()).searchParams.get('compare')).toBe('fig12-phong');
+
+  // A refused sweep spec stays in the chooser with its reason; an example then draws a sheet.
+  await button.click();
+  const values = chooser.getByLabel('Values');
+  await values.fill('nope:1,2');
+  await values.press('Enter');
+  await expect(chooser.getByRole('status')).toHaveText(/Cannot sweep: unknown parameter "nope"/);
+  await chooser.getByRole('button', { name: 'bumpThreshold:0.3,0.2,0.1,0.05' }).click();
+  await expect(values).toHaveValue('bumpThreshold:0.3,0.2,0.1,0.05');
+  await chooser.getByRole('button', { name: 'Sweep' }).click();
+  await expect(page.locator('.sweep-tile')).toHaveCount(4);
+  expect(new URL(page.url()).searchParams.get('sweep')).toBe('bumpThreshold:0.3,0.2,0.1,0.05');
+  await expect(page.locator('.split-view')).toHaveCount(0);
+
+  // End the comparison from the chooser; Escape closes it and gives the focus back.
+  await button.click();
+  await chooser.getByRole('button', { name: 'End the comparison' }).click();
+  await expect(page.locator('.sweep-tile')).toHaveCount(0);
+  expect(new URL(page.url()).searchParams.has('sweep')).toBe(false);
+  await button.click();
+  await expect(chooser.getByRole('button', { name: 'End the comparison' })).toBeHidden();
+  await page.keyboard.press('Escape');
+  await expect(chooser).toHaveCount(0);
+  await expect(button).toBeFocused();
+  await expect(button).toHaveAttribute('aria-expanded', 'false');
+  await waitIdle(page);
+  expect(errors).toEqual([]);
 });
