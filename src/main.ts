@@ -3,6 +3,7 @@
 // inside an iframe, the postMessage bridge; expose window.patina; show any fatal problem (no
 // WebGL2) in the page instead of the canvas.
 
+import { installLearnMenu } from './ui/learn-menu';
 import { App, type AppState } from './app';
 import { createApi, type PatinaApi } from './api';
 import { ParamStore } from './params/store';
@@ -194,6 +195,7 @@ async function boot(): Promise<void> {
     } });
     installHideKey([toolbarEl, panelRoot, document.getElementById('timeline')!], canvas);
     installHeightEditorButton(document.getElementById('height-editor-button') as HTMLButtonElement, s);
+    installLearnMenu(document.getElementById('learn-toggle') as HTMLButtonElement, document.getElementById('learn-menu')!);
     installDropZone(document.body, document.getElementById('drop-hint')!, (files) => void s.load(files).catch(() => {}));
   } else {
     toolbarEl.remove();

@@ -171,8 +171,7 @@ class CompareChooser {
   private async end(): Promise<void> {
     const c = await this.host.comparisons();
     await (c.showing === 'sweep' ? c.sweep(null) : c.compare(null));
-    this.endButton.hidden = true;
-    this.host.button.focus();
+    this.close();
   }
 
   /** Removes the panel; `refocus`: the button gets the focus back (not when a comparison takes the view). */

@@ -6,7 +6,7 @@ import AxeBuilder from '@axe-core/playwright';
 import { PNG } from 'pngjs';
 import { expectRefused } from './spec-errors';
 import { seriousViolationsIn } from './axe-util';
-import { boot, collectErrors, objectDiff, screenshotPng, waitIdle, GOLDEN_TOLERANCE } from './util';
+import { boot, collectErrors, objectDiff, openLearnMenu, screenshotPng, waitIdle, GOLDEN_TOLERANCE } from './util';
 
 /** Columns [x0, x1) of an image. */
 function columns(png: PNG, x0: number, x1: number): PNG {
@@ -190,6 +190,7 @@ test('the toolbar Compare chooser: keyboard, one parameter changed, a preset, a 
   await boot(page, 'model=sphere');
   const button = page.locator('#compare-open');
   await expect(button).toHaveAttribute('aria-expanded', 'false');
+  await openLearnMenu(page);
   await button.focus();
   await page.keyboard.press('Enter');
   const chooser = page.getByRole('dialog', { name: 'Compare' });
@@ -207,6 +208,7 @@ test('the toolbar Compare chooser: keyboard, one parameter changed, a preset, a 
   expect(new URL(page.url()).searchParams.get('compare')).toBe('shading:phong');
 
   // A preset on side B.
+  await openLearnMenu(page);
   await button.click();
   await chooser.getByLabel('Preset').selectOption('fig12-phong');
   await chooser.getByRole('button', { name: 'Compare with preset' }).click();
@@ -214,6 +216,7 @@ test('the toolbar Compare chooser: keyboard, one parameter changed, a preset, a 
   expect(new URL(page.url()).searchParams.get('compare')).toBe('fig12-phong');
 
   // A refused sweep spec stays in the chooser with its reason; an example then draws a sheet.
+  await openLearnMenu(page);
   await button.click();
   const values = chooser.getByLabel('Values');
   await values.fill('nope:1,2');
@@ -227,10 +230,12 @@ test('the toolbar Compare chooser: keyboard, one parameter changed, a preset, a 
   await expect(page.locator('.split-view')).toHaveCount(0);
 
   // End the comparison from the chooser; Escape closes it and gives the focus back.
+  await openLearnMenu(page);
   await button.click();
   await chooser.getByRole('button', { name: 'End the comparison' }).click();
   await expect(page.locator('.sweep-tile')).toHaveCount(0);
   expect(new URL(page.url()).searchParams.has('sweep')).toBe(false);
+  await openLearnMenu(page);
   await button.click();
   await expect(chooser.getByRole('button', { name: 'End the comparison' })).toBeHidden();
   await page.keyboard.press('Escape');

@@ -2,7 +2,7 @@
 // request and the editor panel. Each picture is compared with the built-in it should equal.
 import { expect, test } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
-import { boot, collectErrors, diffFraction, screenshotPng, waitIdle } from './util';
+import { boot, collectErrors, diffFraction, openLearnMenu, screenshotPng, waitIdle } from './util';
 import { FBM_AS_TEXT, HEIGHT_SNIPPETS } from '../../src/ui/height-snippets';
 import { encodeHeightParam } from '../../src/params/height-source';
 
@@ -136,6 +136,7 @@ test('a ?height= that does not pass its checks is ignored with a warning', async
 test('the editor panel: keyboard, snippets, inline errors at the user line, axe', async ({ page }) => {
   await boot(page, BUMPED);
   const button = page.locator('#height-editor-button');
+  await openLearnMenu(page);
   await button.focus();
   await page.keyboard.press('Enter');
   const panel = page.locator('#height-editor');

@@ -5,7 +5,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
 import { PNG } from 'pngjs';
-import { boot, waitIdle } from './util';
+import { boot, openLearnMenu, waitIdle } from './util';
 import type { Inspection } from '../../src/inspect/inspection';
 
 const SPHERE = 'model=sphere&controls=0';
@@ -108,6 +108,7 @@ test('the inspector card: toolbar button, crosshair moved with the arrows, Enter
   await page.setViewportSize({ width: 1024, height: 768 });
   await boot(page, 'model=sphere&bumpOn=1');
   await waitIdle(page);
+  await openLearnMenu(page);
   await page.locator('#inspect-toggle').focus();
   await page.keyboard.press('Enter');
   const crosshair = page.locator('.inspector-crosshair');
@@ -130,6 +131,7 @@ test('the inspector card: toolbar button, crosshair moved with the arrows, Enter
   await page.keyboard.press('Escape');
   await expect(card).toBeHidden();
   await expect(crosshair).toBeFocused();
+  await openLearnMenu(page);
   await page.locator('#inspect-toggle').click();
   await expect(crosshair).toHaveCount(0);
 });
@@ -138,6 +140,7 @@ test('a click on the canvas inspects that pixel (a drag orbits instead)', async 
   await page.setViewportSize({ width: 1024, height: 768 });
   await boot(page, 'model=sphere');
   await waitIdle(page);
+  await openLearnMenu(page);
   await page.locator('#inspect-toggle').click();
   await expect(page.locator('.inspector-crosshair')).toBeFocused(); // the inspector's chunk has loaded and listens
   const box = (await page.locator('#view').boundingBox())!;

@@ -2,7 +2,7 @@
 // sample points the page reports), the panel's toggle and keyboard line controls, and axe.
 
 import { expect, test, type Page } from '@playwright/test';
-import { boot, collectErrors, waitIdle } from './util';
+import { boot, collectErrors, openLearnMenu, waitIdle } from './util';
 import { seriousViolationsIn } from './axe-util';
 import { fbm, turbulence, type FractalOptions } from '../../src/math/noise';
 
@@ -67,6 +67,7 @@ test('the toolbar button opens the lab, which plots and follows the parameters; 
   const closedDefault = await lab(page);
   const button = page.locator('#lab-toggle');
   await expect(button).toHaveAttribute('aria-pressed', 'false');
+  await openLearnMenu(page);
   await button.focus();
   await page.keyboard.press('Enter');
   const panel = page.locator('#lab-panel');

@@ -3,7 +3,7 @@
 // step links move in the page; keyboard and axe.
 
 import { expect, test } from '@playwright/test';
-import { boot, collectErrors, waitIdle } from './util';
+import { boot, collectErrors, openLearnMenu, waitIdle } from './util';
 import { seriousViolationsIn } from './axe-util';
 
 test('a tour step link sets its preset and the check turns ✓ when the threshold is lowered', async ({ page }) => {
@@ -70,6 +70,7 @@ test('the Tours button lists the tours; axe finds no serious violation in the to
   await page.setViewportSize({ width: 900, height: 700 });
   await boot(page);
   const button = page.locator('#tour-open');
+  await openLearnMenu(page);
   await button.focus();
   await page.keyboard.press('Enter');
   const panel = page.locator('#tour-panel');

@@ -195,3 +195,43 @@ test('a desktop-sized screen starts with the panel open', async ({ page }) => {
   await expect(page.locator('#controls > button.lil-title')).toHaveAttribute('aria-expanded', 'true');
   expect(groupOf(PARAMS[0].id)).toBeTruthy();
 });
+
+test('the toolbar is one row at 1280 px; the Learn menu holds the teaching tools and opens, closes and gives the focus back from the keyboard', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await boot(page, 'model=sphere');
+  const tops = await page.evaluate(() =>
+    [...document.querySelectorAll<HTMLElement>('#toolbar > *')].filter((e) => e.offsetParent !== null).map((e) => Math.round(e.getBoundingClientRect().top + e.getBoundingClientRect().height / 2)),
+  );
+  expect(Math.max(...tops) - Math.min(...tops), 'every toolbar item on one row').toBeLessThanOrEqual(4);
+
+  const toggle = page.getByRole('button', { name: 'Learn' });
+  const menu = page.getByRole('group', { name: 'Teaching tools' });
+  await expect(toggle).toHaveAttribute('aria-expanded', 'false');
+  await expect(menu).toBeHidden();
+  await toggle.focus();
+  await page.keyboard.press('Enter');
+  await expect(menu).toBeVisible();
+  await expect(toggle).toHaveAttribute('aria-expanded', 'true');
+  for (const name of ['Noise lab', 'Inspect pixel', 'Height function', 'Compare', 'Tours']) await expect(menu.getByRole('button', { name, exact: true })).toBeVisible();
+  await expect(menu.getByRole('button', { name: 'Noise lab' })).toBeFocused();
+  await page.keyboard.press('Tab');
+  await expect(menu.getByRole('button', { name: 'Inspect pixel' })).toBeFocused();
+  await page.keyboard.press('Escape');
+  await expect(menu).toBeHidden();
+  await expect(toggle).toBeFocused();
+  // A click elsewhere closes it too.
+  await toggle.click();
+  await expect(menu).toBeVisible();
+  await page.mouse.click(600, 700);
+  await expect(menu).toBeHidden();
+  await expect(toggle).toHaveAttribute('aria-expanded', 'false');
+  // A tool that gives the focus back to its button when it closes finds it: the menu opens for it.
+  await toggle.click();
+  await menu.getByRole('button', { name: 'Compare' }).click();
+  await expect(menu).toBeHidden();
+  const chooser = page.getByRole('dialog', { name: 'Compare' });
+  await expect(chooser).toBeVisible();
+  await page.keyboard.press('Escape');
+  await expect(chooser).toHaveCount(0);
+  await expect(menu.getByRole('button', { name: 'Compare' })).toBeFocused();
+});

@@ -46,6 +46,12 @@ export async function waitIdle(target: Page | Frame): Promise<void> {
   await target.waitForFunction(() => !window.patina.info().pending, undefined, { timeout: 60_000 });
 }
 
+/** Opens the toolbar's Learn menu (the teaching tools' buttons: Noise lab, Inspect pixel, Height function, Compare, Tours). */
+export async function openLearnMenu(page: Page): Promise<void> {
+  if (await page.locator('#learn-menu').isHidden()) await page.locator('#learn-toggle').click();
+  await page.locator('#learn-menu').waitFor({ state: 'visible' });
+}
+
 export async function screenshotPng(page: Page, scale = 1): Promise<PNG> {
   const b64 = await page.evaluate(async (s) => {
     const blob = await window.patina.screenshot({ scale: s });
