@@ -10,6 +10,7 @@ import type { App } from '../app';
 import type { ParamStore } from '../params/store';
 import type { Params } from '../params/schema';
 import { sweepCells, sweepGrid, sweepTitle, type SweepCell, type SweepSpec } from '../params/compare-spec';
+import { sweepWarnings } from '../params/inert';
 
 /** Gap between tiles and the label line under each, CSS pixels (compare.css). */
 const GAP = 4;
@@ -29,6 +30,8 @@ export interface SweepTile {
 
 export interface SweepResult {
   tiles: SweepTile[];
+  /** A swept parameter that changes nothing on this sheet (its switch is off), named with the switch; also shown on the sheet. */
+  warnings: string[];
 }
 
 export interface SweepSheetOptions {
@@ -55,6 +58,7 @@ export class SweepSheet {
   private progress: HTMLElement;
   private progressText: HTMLElement;
   private cells: SweepCell[] = [];
+  private warnings: string[] = [];
   private canvases: HTMLCanvasElement[] = [];
   private next = 0;
   private raf = 0;
@@ -85,6 +89,7 @@ export class SweepSheet {
         <button type="button" class="sweep-save" title="Save the sheet, tiles and labels, as one PNG">Save PNG</button>
         <button type="button" class="sweep-close" aria-label="Close sweep">Close</button>
       </div>
+      <div class="sweep-warnings" role="status" hidden></div>
       <div class="sweep-grid"></div>`;
     this.grid = this.root.querySelector('.sweep-grid')!;
     this.progress = this.root.querySelector('.sweep-progress')!;
@@ -128,7 +133,16 @@ export class SweepSheet {
         const r = c.getBoundingClientRect();
         return { x: r.left - view.left, y: r.top - view.top, width: r.width, height: r.height, values: { ...this.cells[i].values } };
       }),
+      warnings: [...this.warnings],
     };
+  }
+
+  /** Warns of a swept parameter whose switch is off (params/inert.ts): its tiles would all be alike. */
+  private showWarnings(): void {
+    this.warnings = sweepWarnings(this.spec, this.store.peek());
+    const list = this.root.querySelector<HTMLElement>('.sweep-warnings')!;
+    list.replaceChildren(...this.warnings.map((w) => Object.assign(document.createElement('p'), { textContent: `⚠ ${w}` })));
+    list.hidden = this.warnings.length === 0;
   }
 
   /** The free part of the stage: below the toolbar, left of the panel (above it on a phone). */
@@ -141,7 +155,7 @@ export class SweepSheet {
     const panel = document.getElementById('panel');
     const p = panel && panel.getClientRects().length > 0 ? panel.getBoundingClientRect() : null;
     const bottom = p && p.width >= view.width * 0.9 ? Math.max(0, view.bottom - p.top) : 0;
-    const head = (this.root.querySelector('.sweep-head') as HTMLElement).offsetHeight;
+    const head = (this.root.querySelector('.sweep-head') as HTMLElement).offsetHeight + (this.root.querySelector('.sweep-warnings') as HTMLElement).offsetHeight;
     return { top, right, bottom, width: view.width - right - 2 * PAD, height: view.height - top - bottom - head - PAD };
   }
 
@@ -150,6 +164,7 @@ export class SweepSheet {
     this.restartQueued = 0;
     if (this.raf) cancelAnimationFrame(this.raf);
     this.raf = 0;
+    this.showWarnings(); // before the layout: they take room above the grid
     const free = this.freeArea();
     this.root.style.top = `${free.top}px`;
     this.root.style.right = `${free.right}px`;

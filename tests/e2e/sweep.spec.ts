@@ -136,3 +136,37 @@ test('axe: the sweep sheet in the full app', async ({ page }) => {
   // Tiles are reachable with Tab and named by their values.
   await expect(page.getByRole('link', { name: 'metallic 0.5: open on its own' })).toBeVisible();
 });
+
+test('a swept parameter whose switch is off: the sheet warns, naming the switch, and sweep() returns the warning', async ({ page }) => {
+  await page.setViewportSize({ width: 1024, height: 768 });
+  await boot(page, 'preset=fig18a'); // Figure 18a: "no threshold" (bumpThresholdOn off)
+  expect(await page.evaluate(() => window.patina.get().bumpThresholdOn)).toBe(false);
+  const inert = await page.evaluate(() => window.patina.sweep('bumpThreshold:0.3,0.2,0.1,0.05'));
+  expect(inert!.warnings).toHaveLength(1);
+  expect(inert!.warnings[0]).toContain('bumpThreshold changes nothing here: bumpThresholdOn (Bump › Clamp with threshold) is off');
+  const shown = page.locator('.sweep-sheet').getByRole('status');
+  await expect(shown).toBeVisible();
+  await expect(shown).toContainText('bumpThresholdOn');
+  // The warning tells the truth: the tiles are the same picture.
+  expect(objectDiff(await tilePng(page, 0), await tilePng(page, 3)).differing).toBe(0);
+  const results = await new AxeBuilder({ page }).include('.sweep-sheet').analyze();
+  expect(results.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical').map((v) => v.id)).toEqual([]);
+
+  // Switched on, the sheet draws again without the warning.
+  await page.evaluate(() => window.patina.set({ bumpThresholdOn: true }));
+  const live = await page.evaluate(() => window.patina.sweep('bumpThreshold:0.3,0.2,0.1,0.05'));
+  expect(live!.warnings).toEqual([]);
+  await expect(page.locator('.sweep-warnings')).toBeHidden();
+});
+
+test('a sweep of the lighting views (a lazy shader chunk) waits for it: each tile is its view', async ({ page }) => {
+  const errors = collectErrors(page);
+  await boot(page, 'controls=0&model=sphere&bumpOn=1');
+  const result = await page.evaluate(() => window.patina.sweep('debugView:brdf-d,specular,final'));
+  expect(result!.tiles).toHaveLength(3);
+  const [d, specular, final] = [await tilePng(page, 0), await tilePng(page, 1), await tilePng(page, 2)];
+  expect(objectDiff(d, final).fraction).toBeGreaterThan(0.2);
+  expect(objectDiff(specular, d).fraction).toBeGreaterThan(0.2);
+  expect(await page.evaluate(() => window.patina.info().lastError)).toBeNull();
+  expect(errors).toEqual([]);
+});
