@@ -9,6 +9,7 @@
 
 import type { Frame, MeshPass, Renderer } from '../render/renderer';
 import { INSPECT_SLOTS, SLOTS_PER_PAGE } from './layout';
+import './inspect-shaders'; // registers the INSPECT pass before it compiles
 
 /** A device-pixel rectangle of the frame, GL rows (origin bottom left). */
 export interface RegionRect {

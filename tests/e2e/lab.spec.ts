@@ -245,6 +245,7 @@ test('the lab frames the model beside itself while it is open', async ({ page })
   await waitIdle(page);
   const x = () => page.evaluate(() => window.patina.locateVertex(0, 0)!.x);
   const closed = await x();
+  await openLearnMenu(page);
   await page.locator('#lab-toggle').click();
   await expect(page.locator('#lab-panel')).toBeVisible();
   await expect.poll(x).toBeGreaterThan(closed + 100);
