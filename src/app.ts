@@ -489,6 +489,7 @@ export class App {
     if (source !== null) {
       const errors = checkHeightSource(source);
       if (errors.length) return { ok: false, errors };
+      await import('./render/user-height-shaders'); // the scope it compiles in: a lazy chunk
       const params = this.store.peek();
       const failed = this.lost ? null : this.renderer.checkUserHeight(source, this.gpuModel, params, this.environmentFor(params), this.noiseVolumeFor(params));
       if (failed) {

@@ -21,6 +21,7 @@ import { frameUniforms, paramDefines, type FrameUniform } from '../render/unifor
 import { withDerivedDefines } from '../render/procedural-defines';
 import type { Defines } from '../render/program-cache';
 import { userHeightChunks, userHeightDefines } from '../render/user-height';
+import '../render/user-height-shaders'; // the live height function's scope, when one is exported
 import { declarations, identifiers, reachable, type Declaration } from './glsl-prune';
 
 /** The export's own GLSL (src/shaders/export/), kept out of the renderer's SHADER_SOURCES and so out of first paint. */

@@ -7,6 +7,8 @@ export const LAZY_SHADER_FILES: Readonly<Record<string, string>> = {
   'entry/bake-resolve.frag.glsl': 'src/export/bake/bake-shaders.ts',
   'inspect/inspect-pass.glsl': 'src/inspect/inspect-shaders.ts',
   'lighting/light-views.glsl': 'src/render/light-view-shaders.ts',
+  'bump/user-height.glsl': 'src/render/user-height-shaders.ts',
+  'user/height.glsl': 'src/render/user-height-shaders.ts',
 };
 
 /** debugView values drawn by lighting/light-views.glsl (its #if in entry/mesh.frag.glsl lists the same). */

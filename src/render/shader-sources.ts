@@ -6,7 +6,8 @@
 // (src/export/shader-export.ts), so it stays out of first paint.
 //
 // First paint carries only what the first frames compile. GLSL that only a lazy feature compiles
-// (the bake's entry points, the pixel inspector's pass, the lighting teaching views) is left out
+// (the bake's entry points, the pixel inspector's pass, the lighting teaching views, the live
+// height function's scope) is left out
 // here and registered by that feature's chunk before it compiles (registerShaderSources). An
 // #include of such a file that is not registered yet resolves to an #error line (LAZY_SHADER_FILES,
 // render/include.ts), so a variant that needs it says why it cannot compile, and every other
@@ -15,7 +16,7 @@
 import { LAZY_SHADER_FILES } from './lazy-shader-files';
 
 const modules = import.meta.glob(
-  ['../shaders/**/*.glsl', '!../shaders/export/**', '!../shaders/entry/bake-*.glsl', '!../shaders/inspect/**', '!../shaders/lighting/light-views.glsl'],
+  ['../shaders/**/*.glsl', '!../shaders/export/**', '!../shaders/entry/bake-*.glsl', '!../shaders/inspect/**', '!../shaders/lighting/light-views.glsl', '!../shaders/bump/user-height.glsl', '!../shaders/user/**'],
   { query: '?raw', import: 'default', eager: true },
 ) as Record<string, string>;
 

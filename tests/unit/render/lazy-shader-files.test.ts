@@ -33,6 +33,7 @@ describe('the lazy shader files', () => {
     await import('../../../src/inspect/inspect-shaders');
     await import('../../../src/render/light-view-shaders');
     await import('../../../src/export/bake/bake-shaders');
+    await import('../../../src/render/user-height-shaders');
     expect(Object.keys(SHADER_SOURCES)).toEqual(expect.arrayContaining(Object.keys(LAZY_SHADER_FILES)));
     const after = resolveIncludes('entry/mesh.frag.glsl', SHADER_SOURCES).code;
     expect(after).not.toContain('#error');

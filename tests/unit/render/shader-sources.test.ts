@@ -5,6 +5,7 @@ import { SHADER_SOURCES } from '../../../src/render/shader-sources';
 import '../../../src/export/bake/bake-shaders';
 import '../../../src/inspect/inspect-shaders';
 import '../../../src/render/light-view-shaders';
+import '../../../src/render/user-height-shaders';
 
 // What the bundle ships is exactly what the app's entry points can reach: no chunk that no
 // entry point includes, no function that no entry point calls. Test-only GLSL lives in tests/glsl.
