@@ -3,6 +3,7 @@
 // inside an iframe, the postMessage bridge; expose window.patina; show any fatal problem (no
 // WebGL2) in the page instead of the canvas.
 
+import { installLearnMenu } from './ui/learn-menu';
 import { App, type AppState } from './app';
 import { createApi, type PatinaApi } from './api';
 import { ParamStore } from './params/store';
@@ -194,6 +195,7 @@ async function boot(): Promise<void> {
     } });
     installHideKey([toolbarEl, panelRoot, document.getElementById('timeline')!], canvas);
     installHeightEditorButton(document.getElementById('height-editor-button') as HTMLButtonElement, s);
+    installLearnMenu(document.getElementById('learn-toggle') as HTMLButtonElement, document.getElementById('learn-menu')!);
     installDropZone(document.body, document.getElementById('drop-hint')!, (files) => void s.load(files).catch(() => {}));
   } else {
     toolbarEl.remove();
@@ -226,6 +228,9 @@ async function boot(): Promise<void> {
   window.patina = createApi(app, store, s, ready, openComparisons, labLine);
   if (url.searchParams.has('compare') || url.searchParams.has('sweep')) void ready.then(async () => (await openComparisons()).openFromUrl(url.searchParams));
   if (withUi) {
+    // The comparisons chooser (a lazy chunk): the toolbar's Compare button.
+    const compareButton = document.getElementById('compare-open') as HTMLButtonElement;
+    compareButton.addEventListener('click', () => void import('./compare/compare-chooser').then((m) => m.toggleCompareChooser({ button: compareButton, store, session: s, comparisons: openComparisons, container: document.body })));
     // The noise lab (a lazy chunk): the toolbar button, and ?lab=1.
     installLabLauncher(
       { app, session: s, line: labLine, button: document.getElementById('lab-toggle') as HTMLButtonElement, container: document.body },

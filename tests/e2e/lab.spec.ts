@@ -2,7 +2,7 @@
 // sample points the page reports), the panel's toggle and keyboard line controls, and axe.
 
 import { expect, test, type Page } from '@playwright/test';
-import { boot, collectErrors, waitIdle } from './util';
+import { boot, collectErrors, openLearnMenu, waitIdle } from './util';
 import { seriousViolationsIn } from './axe-util';
 import { fbm, turbulence, type FractalOptions } from '../../src/math/noise';
 
@@ -67,6 +67,7 @@ test('the toolbar button opens the lab, which plots and follows the parameters; 
   const closedDefault = await lab(page);
   const button = page.locator('#lab-toggle');
   await expect(button).toHaveAttribute('aria-pressed', 'false');
+  await openLearnMenu(page);
   await button.focus();
   await page.keyboard.press('Enter');
   const panel = page.locator('#lab-panel');
@@ -244,6 +245,7 @@ test('the lab frames the model beside itself while it is open', async ({ page })
   await waitIdle(page);
   const x = () => page.evaluate(() => window.patina.locateVertex(0, 0)!.x);
   const closed = await x();
+  await openLearnMenu(page);
   await page.locator('#lab-toggle').click();
   await expect(page.locator('#lab-panel')).toBeVisible();
   await expect.poll(x).toBeGreaterThan(closed + 100);
