@@ -12,7 +12,10 @@ export class IncludeError extends Error {
   }
 }
 
-const INCLUDE = /^\s*#include\s+"([^"]+)"\s*$/;
+/** `#include "file"`, optionally followed by a // comment. */
+const INCLUDE = /^\s*#include\s+"([^"]+)"\s*(?:\/\/.*)?$/;
+/** Any other line starting with #include is a mistake, not GLSL to pass through. */
+const INCLUDE_LIKE = /^\s*#\s*include\b/;
 
 export function resolveIncludes(entry: string, sources: Readonly<Record<string, string>>): ShaderSource {
   const lines: string[] = [];
@@ -34,6 +37,7 @@ export function resolveIncludes(entry: string, sources: Readonly<Record<string, 
     included.add(file);
     text.split('\n').forEach((line, i) => {
       const m = INCLUDE.exec(line);
+      if (!m && INCLUDE_LIKE.test(line)) throw new IncludeError(`malformed #include at ${file}:${i + 1}: ${line.trim()} (write #include "file", optionally followed by a // comment)`);
       if (!m) {
         lines.push(line);
         lineMap.push({ file, line: i + 1 });

@@ -38,6 +38,14 @@ describe('include resolver', () => {
     expect(out.code).toBe('Y\nX');
   });
 
+  it('takes a // comment after an include, and refuses any other text there instead of passing it to the GLSL compiler', () => {
+    const out = resolveIncludes('m.glsl', { 'm.glsl': '#include "common.glsl" // why it is here\nvoid main() {}\n', 'common.glsl': 'float c() { return 1.0; }\n' });
+    expect(out.code).toContain('float c()');
+    expect(out.code).not.toContain('#include');
+    expect(() => resolveIncludes('m.glsl', { 'm.glsl': '#include "common.glsl" ; oops\n', 'common.glsl': '' })).toThrow(/malformed #include at m.glsl:1/);
+    expect(() => resolveIncludes('m.glsl', { 'm.glsl': '#include <common.glsl>\n', 'common.glsl': '' })).toThrow(IncludeError);
+  });
+
   it('reports a missing file as an IncludeError', () => {
     expect(() => resolveIncludes('x.glsl', {})).toThrow(IncludeError);
   });
