@@ -715,7 +715,8 @@ export class App {
     const { width, height } = this.canvas;
     const px = Math.floor((x * width) / (this.canvas.clientWidth || width));
     const top = Math.floor((y * height) / (this.canvas.clientHeight || height));
-    const read = readInspectPixels(this.gl, this.renderer, this.frameDescription(width, height), px, height - 1 - top);
+    const blended = this.gpuModel.primitives.some((prim) => prim.material.desc.alphaMode === 'BLEND');
+    const read = readInspectPixels(this.gl, this.renderer, this.frameDescription(width, height), px, height - 1 - top, blended);
     return { read, top };
   }
 

@@ -52,8 +52,38 @@ export interface Inspection {
   environment: string;
   color: { linear: Vec3 | null; exposure: number; exposed: Vec3 | null; toneMapped: Vec3 | null; srgb: Vec3 | null };
   bump: BumpMagnifier | null;
+  /** Where the pixel shows blended (alphaMode BLEND) surfaces, them and what they are blended over; else null. */
+  blend: BlendInspection | null;
   cpu: MirrorResult | null;
   gpu: { ms: number; pages: number };
+}
+
+/** One blended surface over the pixel. */
+export interface BlendLayer {
+  /** Its alpha (the material's, after its texture and vertex colour). */
+  alpha: number;
+  /** Its own colour, sRGB 0–255, before and after × alpha (the premultiplied value the canvas blends). */
+  srgb: Vec3;
+  premultiplied: Vec3;
+  /** Window depth (0 near, 1 far) and world position. */
+  depth: number;
+  world: Vec3;
+}
+
+/**
+ * A pixel that shows glass: the inspection's other fields describe the FRONT blended surface
+ * (layers[0]); `color.srgb` is what the canvas shows, the layers composited over `behind`:
+ * srgb = L₀ + (1 − a₀)(L₁ + (1 − a₁)(… + behind)), L the premultiplied colours (the renderer's
+ * blendFunc(ONE, ONE_MINUS_SRC_ALPHA), back to front).
+ */
+export interface BlendInspection {
+  /** The front surface's alpha, and the coverage of all the layers, 1 − Π(1 − aᵢ). */
+  alpha: number;
+  coverage: number;
+  /** Nearest first (at most MAX_BLEND_LAYERS). */
+  layers: BlendLayer[];
+  /** What the layers are blended over, as the canvas holds it (sRGB 0–255), and the opaque surface there, inspected (null: the floor or the background). */
+  behind: { srgb: Vec3; opaque: Inspection | null };
 }
 
 const v3 = (v: readonly number[]): Vec3 => [v[0], v[1], v[2]];
@@ -65,12 +95,33 @@ const dot = (a: Vec3, b: Vec3): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2
 const cross = (a: Vec3, b: Vec3): Vec3 => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 
 export function buildInspection(read: InspectPixels, params: Readonly<Params>, css: { x: number; y: number }, pixelTop: number, pages: number): Inspection {
-  const at = read.slots.map(slotReader);
+  const opaque = surfaceInspection(read.slots, read, params, css, pixelTop, pages);
+  if (!read.layers.length || !read.behind) return opaque;
+  const front = surfaceInspection(read.layers[0], read, params, css, pixelTop, pages);
+  const layers: BlendLayer[] = read.layers.map((slots) => {
+    const c = slotReader(slots[4]);
+    const [r, g, b, alpha] = c(SLOT.FRAG);
+    const premultiplied: Vec3 = [r * 255, g * 255, b * 255];
+    return { alpha, premultiplied, srgb: scale(premultiplied, alpha > 0 ? 1 / alpha : 0), depth: c(SLOT.DEPTH)[0], world: v3(c(SLOT.WORLD)) };
+  });
+  const behind = scale(v3(read.behind), 255);
+  let srgb = behind;
+  for (let i = layers.length - 1; i >= 0; i--) srgb = [0, 1, 2].map((k) => layers[i].premultiplied[k] + (1 - layers[i].alpha) * srgb[k]) as Vec3;
+  const coverage = 1 - layers.reduce((t, l) => t * (1 - l.alpha), 1);
+  return {
+    ...front,
+    color: { ...front.color, srgb },
+    blend: { alpha: layers[0].alpha, coverage, layers, behind: { srgb: behind, opaque: opaque.covered ? opaque : null } },
+  };
+}
+
+function surfaceInspection(slots: Float32Array[], read: InspectPixels, params: Readonly<Params>, css: { x: number; y: number }, pixelTop: number, pages: number): Inspection {
+  const at = slots.map(slotReader);
   const c = at[4]; // the centre of the 3×3 block
   const covered = c(SLOT.COVER)[0] > 0.5;
   const base = {
     x: css.x, y: css.y, pixel: { x: read.x, y: pixelTop }, covered, environment: String(params.environment),
-    gpu: { ms: read.ms, pages },
+    gpu: { ms: read.ms, pages: read.pages ?? pages }, blend: null,
   };
   if (!covered) {
     return {

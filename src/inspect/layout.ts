@@ -26,9 +26,10 @@ export const SLOT = {
   OCTAVES: 20,
   LIGHTS: 28,
   LAYERS: 44,
+  DEPTH: 45,
 } as const;
 
-export const INSPECT_SLOTS = 45;
+export const INSPECT_SLOTS = 46;
 /** Four float targets per draw (the WebGL 2 minimum of MAX_DRAW_BUFFERS). */
 export const SLOTS_PER_PAGE = 4;
 export const INSPECT_PAGES = Math.ceil(INSPECT_SLOTS / SLOTS_PER_PAGE);

@@ -3,79 +3,148 @@
 // back as floats. The 3×3 block gives the bump magnifier its neighbours. The block is drawn in a
 // 4×4 target from an even origin, so the GPU's 2×2 derivative quads (the band-limit footprint)
 // pair the same pixels as on screen. No DOM here.
+//
+// Blended (alphaMode BLEND) primitives are read as layers, nearest first, by depth peeling at the
+// centre pixel: each layer's pages draw the blended triangles nearest-wins behind u_inspectPeel,
+// the depth of the layer before. What they are blended over (the opaque model, the floor or the
+// background, lit as on screen) is drawn once more, without INSPECT, into an RGBA8 target.
 
 import type { MeshPass, Renderer, Frame } from '../render/renderer';
-import { INSPECT_PAGES, INSPECT_SLOTS, SLOTS_PER_PAGE } from './layout';
+import { INSPECT_PAGES, INSPECT_SLOTS, SLOT, SLOTS_PER_PAGE } from './layout';
 import './inspect-shaders'; // registers the INSPECT pass before it compiles
 
 /** The slots of the 3×3 pixels around the inspected one: `slots[j * 3 + i]` is pixel (x − 1 + i, y − 1 + j) in GL rows (bottom-up). */
 export interface InspectPixels {
-  /** INSPECT_SLOTS × 4 floats per pixel. */
+  /** INSPECT_SLOTS × 4 floats per pixel: the opaque surface. */
   slots: Float32Array[];
+  /** The blended surfaces over the centre pixel, nearest first, each as `slots`; empty where none. */
+  layers: Float32Array[][];
+  /** With layers: the canvas colour they are blended over (premultiplied sRGB 0–1, alpha), else null. */
+  behind: [number, number, number, number] | null;
   /** The inspected pixel in device pixels, GL rows (origin bottom left). */
   x: number;
   y: number;
   /** Time the read-back took: every page drawn and read (ms). */
   ms: number;
+  /** Pages drawn (INSPECT_PAGES for the opaque surface, as many again per blended layer). */
+  pages: number;
   shaderError: string | null;
 }
 
 const SIZE = 3;
 /** The target: SIZE rounded up to whole 2×2 quads, plus one for an odd start. */
 const TARGET = 4;
+const CENTRE = 4;
+/** Blended layers read at most over one pixel (a glass's front and back faces, and one more of each). */
+export const MAX_BLEND_LAYERS = 4;
 
-export function readInspectPixels(gl: WebGL2RenderingContext, renderer: Renderer, frame: Frame, x: number, y: number): InspectPixels {
-  if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('the pixel inspector needs EXT_color_buffer_float (float render targets), which this GPU lacks');
-  const t0 = performance.now();
-  const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
+/** A TARGET × TARGET framebuffer with a 24-bit depth buffer and `count` colour targets of `format`. */
+function smallTarget(gl: WebGL2RenderingContext, format: number, count: number): { fbo: WebGLFramebuffer; dispose: () => void } {
   const fbo = gl.createFramebuffer()!;
   const textures: WebGLTexture[] = [];
   const depth = gl.createRenderbuffer()!;
-  const slots = Array.from({ length: SIZE * SIZE }, () => new Float32Array(INSPECT_SLOTS * 4));
+  gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+  const attachments: number[] = [];
+  for (let t = 0; t < count; t++) {
+    const tex = gl.createTexture()!;
+    textures.push(tex);
+    gl.bindTexture(gl.TEXTURE_2D, tex);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, format, TARGET, TARGET);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + t, gl.TEXTURE_2D, tex, 0);
+    attachments.push(gl.COLOR_ATTACHMENT0 + t);
+  }
+  gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+  gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, TARGET, TARGET);
+  gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+  gl.drawBuffers(attachments);
+  const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+  const dispose = () => {
+    gl.deleteFramebuffer(fbo);
+    for (const t of textures) gl.deleteTexture(t);
+    gl.deleteRenderbuffer(depth);
+  };
+  if (status !== gl.FRAMEBUFFER_COMPLETE) {
+    dispose();
+    throw new Error(`the pixel inspector's targets are incomplete (status 0x${status.toString(16)})`);
+  }
+  return { fbo, dispose };
+}
+
+/**
+ * Reads the inspector's slots around GL pixel (x, y); with `blended`, also the blended layers over
+ * it (at most MAX_BLEND_LAYERS) and the colour behind them.
+ */
+export function readInspectPixels(gl: WebGL2RenderingContext, renderer: Renderer, frame: Frame, x: number, y: number, blended = false): InspectPixels {
+  if (!gl.getExtension('EXT_color_buffer_float')) throw new Error('the pixel inspector needs EXT_color_buffer_float (float render targets), which this GPU lacks');
+  const t0 = performance.now();
+  const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
   let shaderError: string | null = null;
-  try {
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-    const attachments: number[] = [];
-    for (let t = 0; t < SLOTS_PER_PAGE; t++) {
-      const tex = gl.createTexture()!;
-      textures.push(tex);
-      gl.bindTexture(gl.TEXTURE_2D, tex);
-      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, TARGET, TARGET);
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + t, gl.TEXTURE_2D, tex, 0);
-      attachments.push(gl.COLOR_ATTACHMENT0 + t);
-    }
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, TARGET, TARGET);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-    gl.drawBuffers(attachments);
-    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
-    if (status !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`the pixel inspector's float targets are incomplete (status 0x${status.toString(16)})`);
-    const texel = new Float32Array(SIZE * SIZE * 4);
-    const [x0, y0] = [x - 1, y - 1];
-    const origin: [number, number] = [x0 - (x0 & 1), y0 - (y0 & 1)];
+  let pages = 0;
+  const texel = new Float32Array(SIZE * SIZE * 4);
+  const [x0, y0] = [x - 1, y - 1];
+  const origin: [number, number] = [x0 - (x0 & 1), y0 - (y0 & 1)];
+
+  /** The 3×3 pixels' slots of one surface; stops after page 0 when `stopUncovered` and the centre is not covered. */
+  const readSurface = (draws: 'opaque' | 'blended', peel: number, stopUncovered: boolean): Float32Array[] => {
+    const slots = Array.from({ length: SIZE * SIZE }, () => new Float32Array(INSPECT_SLOTS * 4));
     for (let page = 0; page < INSPECT_PAGES; page++) {
       const pass: MeshPass = {
         defines: { INSPECT: true },
         origin,
-        uniforms: (g, program) => g.uniform1i(program.location('u_inspectPage'), page),
+        draws,
+        uniforms: (g, program) => {
+          g.uniform1i(program.location('u_inspectPage'), page);
+          g.uniform1f(program.location('u_inspectPeel'), peel);
+        },
       };
       const stats = renderer.render(frame, pass);
+      pages++;
       shaderError ??= stats.shaderError;
       for (let t = 0; t < SLOTS_PER_PAGE; t++) {
-        gl.readBuffer(gl.COLOR_ATTACHMENT0 + t);
-        gl.readPixels(x0 - origin[0], y0 - origin[1], SIZE, SIZE, gl.RGBA, gl.FLOAT, texel);
         const slot = page * SLOTS_PER_PAGE + t;
         if (slot >= INSPECT_SLOTS) continue;
+        gl.readBuffer(gl.COLOR_ATTACHMENT0 + t);
+        gl.readPixels(x0 - origin[0], y0 - origin[1], SIZE, SIZE, gl.RGBA, gl.FLOAT, texel);
         for (let p = 0; p < SIZE * SIZE; p++) slots[p].set(texel.subarray(p * 4, p * 4 + 4), slot * 4);
       }
+      // Page 0 holds SLOT.COVER: an uncovered blended layer ends the peeling without its other pages.
+      if (page === 0 && stopUncovered && !(slots[CENTRE][SLOT.COVER * 4] > 0.5)) break;
+    }
+    return slots;
+  };
+
+  const floats = smallTarget(gl, gl.RGBA32F, SLOTS_PER_PAGE);
+  let slots: Float32Array[] = [];
+  const layers: Float32Array[][] = [];
+  let behind: InspectPixels['behind'] = null;
+  try {
+    slots = readSurface('opaque', -1, false);
+    let peel = -1;
+    for (let n = 0; blended && n < MAX_BLEND_LAYERS; n++) {
+      const layer = readSurface('blended', peel, true);
+      const centre = layer[CENTRE];
+      if (!(centre[SLOT.COVER * 4] > 0.5)) break;
+      layers.push(layer);
+      peel = centre[SLOT.DEPTH * 4];
     }
   } finally {
     gl.drawBuffers([gl.COLOR_ATTACHMENT0]);
     gl.readBuffer(gl.COLOR_ATTACHMENT0);
     gl.bindFramebuffer(gl.FRAMEBUFFER, previous);
-    gl.deleteFramebuffer(fbo);
-    for (const t of textures) gl.deleteTexture(t);
-    gl.deleteRenderbuffer(depth);
+    floats.dispose();
   }
-  return { slots, x, y, ms: performance.now() - t0, shaderError };
+  if (layers.length) {
+    const bytes = smallTarget(gl, gl.RGBA8, 1);
+    try {
+      const stats = renderer.render(frame, { defines: {}, origin, draws: 'behind' });
+      shaderError ??= stats.shaderError;
+      const rgba = new Uint8Array(4);
+      gl.readPixels(x - origin[0], y - origin[1], 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, rgba);
+      behind = [rgba[0] / 255, rgba[1] / 255, rgba[2] / 255, rgba[3] / 255];
+    } finally {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, previous);
+      bytes.dispose();
+    }
+  }
+  return { slots, layers, behind, x, y, ms: performance.now() - t0, pages, shaderError };
 }

@@ -81,12 +81,17 @@ export interface FrameStats {
 /**
  * A read-back pass over the frame's mesh (the pixel inspector, src/inspect/): the same variants
  * with extra defines, drawn into a small target whose origin is the frame's pixel `origin` (the
- * viewport is shifted, so the fragments are the frame's own, derivatives included). Only the
- * opaque triangles are drawn: no background, floor, point and line sets or blended primitives.
+ * viewport is shifted, so the fragments are the frame's own, derivatives included). `draws` says
+ * what: 'opaque' (the default) the opaque triangles only, no background, floor, point and line
+ * sets or blended primitives; 'blended' the blended triangles without blending, the nearest one
+ * winning, hidden by the opaque ones (drawn first into depth only); 'behind' the frame as lit on
+ * screen minus its blended primitives (background, opaque model, lines, floor): what the glass
+ * is blended over.
  */
 export interface MeshPass {
   defines: Defines;
   origin: readonly [x: number, y: number];
+  draws?: 'opaque' | 'blended' | 'behind';
   /** Sets the pass's own uniforms on each program it draws with. */
   uniforms?: (gl: WebGL2RenderingContext, program: Program) => void;
 }
@@ -239,9 +244,11 @@ export class Renderer {
     const floorError = floor?.prepare(frame.model!) ?? null; // bakes into its own targets too
     const environment = lighting?.ready ? frame.environment : null;
     const noise = this.prepareNoiseVolume(frame.noiseVolume ?? null, params, frame.model);
-    gl.viewport(pass ? -pass.origin[0] : 0, pass ? -pass.origin[1] : 0, width, height);
+    const draws = pass ? (pass.draws ?? 'opaque') : null;
+    const viewport: [number, number, number, number] = [pass ? -pass.origin[0] : 0, pass ? -pass.origin[1] : 0, width, height];
+    gl.viewport(...viewport);
     const bg = hexToSrgb(str(params, 'background'));
-    if (frame.transparent || pass) gl.clearColor(0, 0, 0, 0);
+    if (frame.transparent || (pass && draws !== 'behind')) gl.clearColor(0, 0, 0, 0);
     else gl.clearColor(bg[0], bg[1], bg[2], 1);
     gl.depthMask(true);
     this.clip(frame, true);
@@ -263,8 +270,8 @@ export class Renderer {
     mat4.multiply(this.viewProjection, this.projection, this.view);
     camera.eye(this.eye);
     mat3.normalFromMat4(this.normalMatrix, this.model);
-    if (environment && params.backgroundMode === 'environment' && !frame.transparent && !pass) {
-      const error = environment.drawBackground(params, this.viewProjection, this.eye, [0, 0, width, height]);
+    if (environment && params.backgroundMode === 'environment' && !frame.transparent && (!pass || draws === 'behind')) {
+      const error = environment.drawBackground(params, this.viewProjection, this.eye, viewport);
       if (error) inputs.shaderError = error.message;
     }
 
@@ -284,8 +291,15 @@ export class Renderer {
     blended.sort((a, b) => b.depth - a.depth);
 
     gl.disable(gl.BLEND);
+    if (draws === 'blended') gl.colorMask(false, false, false, false); // the opaque triangles only hide what is behind them
     for (const prim of opaque) this.draw(prim, inputs, stats);
-    if (pass) {
+    if (draws === 'blended') {
+      gl.colorMask(true, true, true, true);
+      gl.depthFunc(gl.LESS);
+      for (const { prim } of blended) this.draw(prim, inputs, stats);
+      gl.depthFunc(gl.LEQUAL);
+    }
+    if (pass && draws !== 'behind') {
       gl.bindVertexArray(null);
       stats.shaderError = inputs.shaderError;
       return stats;
@@ -295,7 +309,7 @@ export class Renderer {
     // The floor after the opaque model (depth-tested against it) and before glass, which it shows through.
     const floorDrawError = floor?.draw(params, this.viewProjection);
     if (floorDrawError) inputs.shaderError = floorDrawError.message;
-    if (blended.length || model.lines.some((l) => l.material.desc.alphaMode === 'BLEND')) {
+    if (!pass && (blended.length || model.lines.some((l) => l.material.desc.alphaMode === 'BLEND'))) {
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA); // the shader writes premultiplied colour
       gl.depthMask(false);

@@ -5,6 +5,7 @@
 import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
 import { PNG } from 'pngjs';
+import { Document, NodeIO } from '@gltf-transform/core';
 import { boot, openLearnMenu, waitIdle } from './util';
 import type { Inspection } from '../../src/inspect/inspection';
 
@@ -153,4 +154,68 @@ test('a click on the canvas inspects that pixel (a drag orbits instead)', async 
   await page.mouse.up();
   expect(await page.evaluate(() => window.patina.camera().yaw)).not.toBe(yaw);
   await expect(page.locator('.inspector-card h2')).toHaveText('Pixel 300, 380'); // the drag inspected nothing
+});
+
+/** Loads a GLB through patina.load (a File, as a drop gives it). */
+async function loadGlb(page: Page, name: string, bytes: Buffer): Promise<void> {
+  await page.evaluate(async ([name, b64]) => {
+    const bin = atob(b64);
+    const data = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) data[i] = bin.charCodeAt(i);
+    await window.patina.load([new File([data], name)]);
+  }, [name, bytes.toString('base64')]);
+  expect(await page.evaluate(() => window.patina.info().model)).toBe(name);
+}
+
+/** An opaque grey quad, a red glass (alpha 0.5) in front of part of it and a smaller green glass (alpha 0.4) nearer still. */
+async function glassScene(): Promise<Buffer> {
+  const doc = new Document();
+  const buffer = doc.createBuffer('data');
+  const scene = doc.createScene('scene');
+  const quad = (name: string, color: [number, number, number, number], blend: boolean, t: [number, number, number], s: number) => {
+    const acc = (type: 'VEC3' | 'SCALAR', a: Float32Array | Uint16Array) => doc.createAccessor().setType(type).setBuffer(buffer).setArray(a);
+    const material = doc.createMaterial(name).setBaseColorFactor(color).setMetallicFactor(0).setRoughnessFactor(0.5).setDoubleSided(true);
+    if (blend) material.setAlphaMode('BLEND');
+    const prim = doc.createPrimitive().setMaterial(material)
+      .setAttribute('POSITION', acc('VEC3', new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0])))
+      .setAttribute('NORMAL', acc('VEC3', new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1])))
+      .setIndices(acc('SCALAR', new Uint16Array([0, 1, 2, 0, 2, 3])));
+    scene.addChild(doc.createNode(name).setMesh(doc.createMesh(name).addPrimitive(prim)).setTranslation(t).setScale([s, s, 1]));
+  };
+  // Along the middle row, left to right: red over the background, green and red over it, green and red over the wall, red over the wall, the wall.
+  quad('wall', [0.6, 0.6, 0.6, 1], false, [0.65, 0, 0], 0.85);
+  quad('red-glass', [1, 0.1, 0.1, 0.5], true, [-0.3, 0, 0.3], 0.8);
+  quad('green-glass', [0.1, 1, 0.1, 0.4], true, [-0.4, 0, 0.6], 0.3);
+  return Buffer.from(await new NodeIO().writeBinary(doc));
+}
+
+test('blended (glass) pixels: the front surface, the layers behind it and what they cover; srgb is the screen pixel', async ({ page }) => {
+  await boot(page, 'controls=0&environment=none');
+  await loadGlb(page, 'glass.glb', await glassScene());
+  await waitIdle(page);
+  const png = PNG.sync.read(await page.screenshot());
+  const seen = new Set<string>();
+  for (let x = 20; x <= 300; x += 6) {
+    const y = 120;
+    const r = await inspect(page, x, y);
+    const i = (y * png.width + x) * 4;
+    const screen = [png.data[i], png.data[i + 1], png.data[i + 2]];
+    if (!r.covered) continue;
+    expect(close(r.color.srgb!, screen, 2), `${x},${y}: inspector ${r.color.srgb!.map((v) => v.toFixed(1))} vs screen ${screen} (${r.blend?.layers.length ?? 0} layers)`).toBe(true);
+    const b = r.blend;
+    if (!b) {
+      seen.add('opaque');
+      continue;
+    }
+    seen.add(`${b.layers.length} over ${b.behind.opaque ? 'opaque' : 'background'}`);
+    // The front surface is what the other fields describe: its base colour is the glass's.
+    const front = b.layers[0].alpha;
+    expect([0.4, 0.5].some((a) => Math.abs(front - a) < 1e-3), `${x}: front alpha ${front}`).toBe(true);
+    expect(r.material!.base.albedo[front < 0.45 ? 1 : 0]).toBeGreaterThan(0.9);
+    for (let k = 1; k < b.layers.length; k++) expect(b.layers[k].depth).toBeGreaterThan(b.layers[k - 1].depth);
+    if (b.layers.length === 2) expect(b.layers.map((l) => l.alpha)).toEqual([expect.closeTo(0.4, 3), expect.closeTo(0.5, 3)]);
+    if (b.behind.opaque) expect(close(b.behind.opaque.color.srgb!, b.behind.srgb, 1), `${x}: behind`).toBe(true);
+    else expect(close(b.behind.srgb, [13, 13, 13], 1), `${x}: background behind`).toBe(true);
+  }
+  expect([...seen].sort()).toEqual(['1 over background', '1 over opaque', '2 over background', '2 over opaque', 'opaque']);
 });

@@ -184,6 +184,7 @@ layout(location = 1) out vec4 inspectTarget1;
 layout(location = 2) out vec4 inspectTarget2;
 layout(location = 3) out vec4 inspectTarget3;
 uniform int u_inspectPage;
+uniform float u_inspectPeel; // fragments at or nearer than this depth are peeled away (blended layers)
 vec4 fragColor; // what the lit pass would write, read back as one of the slots
 #else
 out vec4 fragColor;

@@ -3,7 +3,9 @@
 // slots, and writes four of them (page u_inspectPage) to four RGBA32F targets; the app draws
 // INSPECT_PAGES pages into a 3×3 target around the pixel and reads them back as floats.
 //
-//   inspectBegin()                          clears the slots (before shadeFragment())
+//   inspectBegin()                          clears the slots (before shadeFragment()); discards the
+//                                           fragment at or nearer than u_inspectPeel (the depth of
+//                                           the blended layer read before: the next one is peeled)
 //   inspectRecordSurface(s)                 the material before the layers, V, the world position
 //   inspectRecordField(p, footprint, np, field)  the noise-space position, its pixel footprint, the field
 //   inspectRecordHeight(f, height, threshold)    the bump's fractal, the clamped height (value, gradient)
@@ -55,7 +57,8 @@
 #define INSPECT_SLOT_OCTAVES 20    // 8 slots: (frequency, amplitude, weight, value) per octave
 #define INSPECT_SLOT_LIGHTS 28     // 4 slots per light: (NdotL, D, G, on), (F, NdotV), (kd, NdotH), (contribution, VdotH)
 #define INSPECT_SLOT_LAYERS 44     // each layer's weight (mask included): dirt, roughness, albedo, metallic
-#define INSPECT_SLOTS 45
+#define INSPECT_SLOT_DEPTH 45      // gl_FragCoord.z, 1 if the material blends (alphaMode BLEND), 0, 0
+#define INSPECT_SLOTS 46
 #define INSPECT_PAGES 12           // four slots per page
 
 vec4 inspectSlots[INSPECT_SLOTS];
@@ -66,6 +69,7 @@ float inspectFrequency, inspectAmplitude, inspectPersistence, inspectLacunarity;
 int inspectSeed;
 
 void inspectBegin() {
+  if (gl_FragCoord.z <= u_inspectPeel) discard;
   for (int i = 0; i < INSPECT_SLOTS; i++) inspectSlots[i] = vec4(0.0);
   fragColor = vec4(0.0);
   inspectSlots[INSPECT_SLOT_GEOMETRIC] = vec4(facingNormal(v_normal, frontFacing()), 0.0);
@@ -191,6 +195,11 @@ void inspectEnd() {
   float deformed = 0.0;
 #endif
   inspectSlots[INSPECT_SLOT_COVER] = vec4(1.0, procedural, exact, deformed);
+#if ALPHA_MODE == ALPHA_MODE_BLEND
+  inspectSlots[INSPECT_SLOT_DEPTH] = vec4(gl_FragCoord.z, 1.0, 0.0, 0.0);
+#else
+  inspectSlots[INSPECT_SLOT_DEPTH] = vec4(gl_FragCoord.z, 0.0, 0.0, 0.0);
+#endif
   inspectOctaves();
   inspectLights();
   int base = 4 * u_inspectPage;

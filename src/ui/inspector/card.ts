@@ -65,6 +65,16 @@ export function renderCard(card: HTMLElement, r: Inspection, close: () => void):
     return;
   }
   parts.push(el('p', `GPU read-back of the same shader variant (${r.gpu.pages} passes, ${r.gpu.ms.toFixed(0)} ms) beside the CPU mirror (src/math).`, 'inspector-note'));
+  if (r.blend) {
+    const b = r.blend;
+    const behind = b.behind.opaque ? `the opaque surface (${fmt(b.behind.opaque.world)})` : 'the floor or background';
+    parts.push(el('p', `Blended (glass): ${b.layers.length} surface${b.layers.length > 1 ? 's' : ''} over ${behind}. The tables below describe the front one; the screen colour is each premultiplied colour over the rest: L₀ + (1 − a₀)(L₁ + … + behind).`, 'inspector-note'));
+    parts.push(table('Blended surfaces, front first', ['', 'alpha', 'own sRGB', '× alpha', 'depth'], [
+      ...b.layers.map((l, i): Cell[] => [i === 0 ? 'front' : `behind it ${i}`, l.alpha, l.srgb, l.premultiplied, l.depth]),
+      ['what they cover', null, b.behind.srgb, null, null],
+      ['on screen', b.coverage, r.color.srgb, null, null],
+    ]));
+  }
   if (r.noise) {
     parts.push(table('Noise at p', ['', 'GPU', 'CPU'], [
       ['position p', r.position, null],

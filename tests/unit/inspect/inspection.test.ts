@@ -25,7 +25,7 @@ function readBack(covered = true): InspectPixels {
     put(SLOT.LINEAR, [0.2, 0.2, 0.2, 1]);
     return s;
   });
-  return { slots, x: 10, y: 20, ms: 5, shaderError: null };
+  return { slots, layers: [], behind: null, x: 10, y: 20, ms: 5, pages: 12, shaderError: null };
 }
 
 describe('buildInspection', () => {
@@ -48,5 +48,29 @@ describe('buildInspection', () => {
     expect(r.bump!.v1[2]).toBeCloseTo(params.bumpStrength * 0.02, 6);
     expect(r.bump!.v2[2]).toBeCloseTo(params.bumpStrength * 0.04, 6);
     expect(r.bump!.angle).toBeGreaterThan(0);
+  });
+
+  it('blended layers: the front one is described, and srgb is the layers composited over what is behind', () => {
+    const layer = (rgba: number[], depth: number) => readBack().slots.map((slots) => {
+      const s = new Float32Array(slots);
+      s.set(rgba, SLOT.FRAG * 4);
+      s.set([depth, 1, 0, 0], SLOT.DEPTH * 4);
+      s.set([0.3, 0.1, 0.1, 1], SLOT.LINEAR * 4);
+      return s;
+    });
+    const read = { ...readBack(), layers: [layer([0.4, 0, 0, 0.5], 0.2), layer([0, 0.25, 0, 0.25], 0.3)], behind: [0, 0, 1, 1] as [number, number, number, number] };
+    const r = buildInspection(read, params, { x: 3, y: 4 }, 7, 12);
+    expect(r.covered).toBe(true);
+    expect(r.blend!.layers.map((l) => l.depth)).toEqual([expect.closeTo(0.2, 6), expect.closeTo(0.3, 6)]);
+    expect(r.blend!.alpha).toBe(0.5);
+    expect(r.blend!.coverage).toBeCloseTo(1 - 0.5 * 0.75, 9);
+    // L0 + (1 − a0)(L1 + (1 − a1) behind), per channel, 0–255
+    expect(r.color.srgb![0]).toBeCloseTo(0.4 * 255, 4);
+    expect(r.color.srgb![1]).toBeCloseTo(0.5 * 0.25 * 255, 4);
+    expect(r.color.srgb![2]).toBeCloseTo(0.5 * 0.75 * 255, 4);
+    expect(r.blend!.layers[0].srgb[0]).toBeCloseTo(0.8 * 255, 4); // its own colour, un-premultiplied
+    expect(r.color.linear![0]).toBeCloseTo(0.3, 6); // the front surface's
+    expect(r.blend!.behind.opaque!.color.srgb).toEqual([127.5, 63.75, 255]); // the opaque surface behind, inspected
+    expect(buildInspection(readBack(), params, { x: 3, y: 4 }, 7, 12).blend).toBeNull();
   });
 });
