@@ -39,6 +39,7 @@ export interface Inspection {
   position: Vec3 | null;
   world: Vec3 | null;
   footprint: number | null;
+  /** `exact` false: noiseQuality fast, each octave's value read from the tiled noise volume (as the sums are). */
   noise: { octaves: InspectOctave[]; fbm: number; turbulence: number; marble: number; exact: boolean } | null;
   fractal: number | null;
   height: number | null;

@@ -62,6 +62,27 @@ test('the height is min(threshold, f) of its own fractal, and the octaves sum to
   expect([...clampedSeen].sort()).toEqual([false, true]); // the pixels cover both sides of the threshold
 });
 
+test('noiseQuality=fast: each octave has its GPU value from the noise volume, and they sum to the fBm and turbulence', async ({ page }) => {
+  await boot(page, `${SPHERE}&noiseQuality=fast&bumpOn=1&bumpFractal=fbm&octaves=5&environment=none`);
+  await waitIdle(page);
+  expect(await page.evaluate(() => window.patina.info().noiseVolume)).not.toBeNull();
+  const values = new Set<number>();
+  for (const [x, y] of OBJECT_PIXELS) {
+    const r = await inspect(page, x, y);
+    expect(r.noise!.exact, `${x},${y}`).toBe(false);
+    expect(r.noise!.octaves.length).toBe(5);
+    for (const o of r.noise!.octaves) {
+      expect(Math.abs(o.value)).toBeLessThanOrEqual(1.15); // TILED_VALUE_RANGE
+      values.add(o.value);
+    }
+    const fbm = r.noise!.octaves.reduce((s, o) => s + o.amplitude * o.weight * o.value, 0);
+    expect(fbm, `${x},${y} fBm`).toBeCloseTo(r.noise!.fbm, 5);
+    const turbulence = r.noise!.octaves.reduce((s, o) => s + o.amplitude * o.weight * Math.abs(o.value), 0);
+    expect(turbulence, `${x},${y} turbulence`).toBeCloseTo(r.noise!.turbulence, 5);
+  }
+  expect(values.size).toBeGreaterThan(OBJECT_PIXELS.length * 4); // real values, not one constant
+});
+
 test('the GPU read-back and the CPU mirror agree', async ({ page }) => {
   await boot(page, `${SPHERE}&${LOOK}&albedoNoiseOn=1&metallicNoiseOn=1&environment=none&noiseSeed=3`);
   await waitIdle(page);

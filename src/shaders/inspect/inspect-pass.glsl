@@ -35,7 +35,7 @@
 #include "material/surface-point.glsl"
 
 #define INSPECT_SLOT_FRAG 0        // the colour the lit pass writes (premultiplied sRGB, alpha)
-#define INSPECT_SLOT_COVER 1       // (1 covered, 1 procedural, 1 exact noise, 1 deformed mesh)
+#define INSPECT_SLOT_COVER 1       // (1 covered, 1 procedural, 1 exact noise (0: the tiled volume), 1 deformed mesh)
 #define INSPECT_SLOT_WORLD 2       // world position, 0
 #define INSPECT_SLOT_VIEW 3        // V (to the eye), 0
 #define INSPECT_SLOT_NOISE_P 4     // noise-space p, footprint
@@ -137,15 +137,20 @@ void inspectRecordShaded(SurfacePoint s, vec3 ambient, vec3 color, float alpha) 
   inspectSlots[INSPECT_SLOT_TONEMAPPED] = vec4(toneMap(color, u_exposure), 0.0);
 }
 
-// Each octave of the noise loop (noise/fractal.glsl octaveSums), one by one.
+// Each octave of the noise loop, one by one: computed (noise/fractal.glsl octaveSums) or, with
+// NOISE_TILED (noiseQuality fast), the octave's texel of the tiled volume decoded as the sums'
+// loop decodes it (noise/fractal.glsl addTiledTexel, noise/tiled.glsl tiledTexel): n = 2 R t - R.
 void inspectOctaves() {
 #ifdef PROCEDURAL
   NoiseLattice lattice = noiseSeedLattice(inspectSeed);
   float f = inspectFrequency;
   float a = inspectAmplitude;
+#ifdef NOISE_TILED
+  vec3 tileP = inspectP * (TILED_TEXELS_PER_CELL / float(textureSize(u_noiseVolume, 0).x));
+#endif
   for (int i = 0; i < NOISE_OCTAVES; ++i) {
 #ifdef NOISE_TILED
-    float n = 0.0; // the fast noise's octaves live in the volume: only their sums are read back
+    float n = tiledTexel(u_noiseVolume, tileP, f, i, u_noiseTileOffsets[i]).r * (2.0 * TILED_VALUE_RANGE) - TILED_VALUE_RANGE;
 #else
     float n = cnoise(f * inspectP + lattice.phase, lattice.shift);
 #endif

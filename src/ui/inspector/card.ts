@@ -83,8 +83,8 @@ export function renderCard(card: HTMLElement, r: Inspection, close: () => void):
       ['turbulence', r.noise.turbulence, cpu?.noise?.turbulence],
       ['marble', r.noise.marble, cpu?.noise?.marble],
     ]));
-    parts.push(table('Octaves (a·w·n sums to fBm)', ['i', 'frequency', 'amplitude', 'band-limit w', 'n GPU', 'n CPU'], r.noise.octaves.map((o, i) => [
-      i, o.frequency, o.amplitude, o.weight, r.noise!.exact ? o.value : 'in volume', cpu?.noise?.octaves[i]?.value,
+    parts.push(table(`Octaves (a·w·n sums to fBm)${r.noise.exact ? '' : '; GPU n read from the fast noise volume, CPU n the exact noise'}`, ['i', 'frequency', 'amplitude', 'band-limit w', 'n GPU', 'n CPU'], r.noise.octaves.map((o, i) => [
+      i, o.frequency, o.amplitude, o.weight, o.value, cpu?.noise?.octaves[i]?.value,
     ])));
     parts.push(table('Height', ['', 'GPU', 'CPU'], [
       ['fractal f', r.fractal, cpu?.fractal],
