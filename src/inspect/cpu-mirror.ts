@@ -1,11 +1,12 @@
 // The pixel inspector's CPU side: the shading of one fragment recomputed in float64 from the
 // inputs the GPU's read-back gives (noise-space position and footprint, world position, view
 // vector, the normal before the bump, the material before the layers, the placement masks),
-// with the CPU mirrors of the noise (math/noise.ts) and the BRDF (math/brdf.ts). What it cannot
+// with the CPU mirrors of the noise (math/noise.ts) and the BRDF (math/brdf.ts), the nature
+// studies' colours (studies/*.glsl) and the glTF emissive term. What it cannot
 // mirror it takes from the GPU and says so (`fromGpu`): the environment light's term, and the bump
 // normal of the thesis method (screen-space neighbours) or of UV / deformed noise spaces.
 
-import { cookTorranceTerms, blinnPhong, shininessFromRoughness, linearToSrgb, toneMap, INV_PI, TONEMAP_ACES, TONEMAP_NONE, TONEMAP_PBR_NEUTRAL, TONEMAP_REINHARD, type RGB, type ToneMapMode } from '../math/brdf';
+import { cookTorranceTerms, blinnPhong, fresnelSchlick, shininessFromRoughness, linearToSrgb, toneMap, INV_PI, TONEMAP_ACES, TONEMAP_NONE, TONEMAP_PBR_NEUTRAL, TONEMAP_REINHARD, type RGB, type ToneMapMode } from '../math/brdf';
 import { marbleGradient, octaveSumsGrad, octaveWeight, cnoise, seedLattice, type FractalOptions, type MarbleOptions, type NoiseGrad } from '../math/noise';
 import { hexToLinear } from '../render/uniforms';
 import type { Params } from '../params/schema';
@@ -24,6 +25,8 @@ export interface MirrorInputs {
   /** Whether the variant has the procedural block (GPU slot COVER.y) and a deformed (animated) mesh (COVER.w). */
   procedural: boolean;
   deformed: boolean;
+  /** The glTF emissive term's inputs: emissiveFactor · emissive_strength, and the emissive texture's sample. */
+  emissive: { factor: Vec3; texel: Vec3 };
   /** The GPU's bumped normal and ambient term, used where the mirror cannot follow. */
   gpuBumped: Vec3;
   gpuAmbient: Vec3;
@@ -42,6 +45,11 @@ export interface MirrorResult {
   material: { albedo: Vec3; roughness: number; metallic: number; ao: number };
   lights: MirrorLight[];
   ambient: Vec3;
+  /** The glTF emissive term, factor × texel (linear). */
+  emissive: Vec3;
+  /** The nature study's part (studies/*.glsl), null without one: clouds and sun replace the lit colour by their `emission`; marble and water set the albedo (and water adds the sky's Fresnel `reflection`). */
+  study: { kind: string; emission: Vec3 | null; reflection: Vec3 | null } | null;
+  /** For clouds and sun, `linear` is the emission and `toneMapped` what is encoded (the clouds' colour is not tone-mapped). */
   color: { linear: Vec3; toneMapped: Vec3; srgb: Vec3 };
   /** The values taken from the GPU instead of recomputed. */
   fromGpu: string[];
@@ -58,6 +66,24 @@ function normalize(a: Vec3): Vec3 {
   const l = Math.hypot(a[0], a[1], a[2]) || 1;
   return [a[0] / l, a[1] / l, a[2] / l];
 }
+
+const smoothstep = (e0: number, e1: number, x: number): number => {
+  const t = clamp01((x - e0) / (e1 - e0));
+  return t * t * (3 - 2 * t);
+};
+/** studies/clouds.glsl cloudsColor. */
+function cloudsColor(fbm: number, sky: Vec3, cloud: Vec3, cover: number, softness: number): Vec3 {
+  const level = 1 - cover;
+  const w = 0.5 * softness;
+  return mix3(sky, cloud, smoothstep(level - w, level + w, fbm * 0.5 + 0.5));
+}
+/** studies/sun.glsl sunColor × limbDarkening. */
+function sunColor(turbulence: number, cool: Vec3, hot: Vec3, intensity: number, NdotV: number, u: number): Vec3 {
+  const limb = 1 - u * (1 - clamp01(NdotV));
+  return mix3(cool, hot, clamp01(2 * turbulence)).map((c) => intensity * c * limb) as Vec3;
+}
+/** studies/marble.glsl marbleAlbedo. */
+const marbleAlbedo = (marble: number, stone: Vec3, vein: Vec3, sharpness: number): Vec3 => mix3(stone, vein, Math.pow(clamp01(1 - marble), sharpness));
 
 /** material/layers.glsl layerWeight. */
 const layerWeight = (f: number, amount: number, contrast: number, bias: number): number => amount * clamp01(contrast * f + bias);
@@ -152,6 +178,31 @@ export function mirrorShading(params: Readonly<Params>, g: MirrorInputs): Mirror
     }
   }
 
+  // Nature studies (studies/nature-study.glsl), after the relief colour.
+  const kind = fields && params.study !== 'none' ? String(params.study) : null;
+  const toneMapping = TONEMAPS[params.toneMapping] ?? TONEMAP_REINHARD;
+  const emissive = g.emissive.factor.map((f, i) => f * g.emissive.texel[i]) as Vec3;
+  const base = { noise, fractal: fractalValue, height, clamped, layers: weights, normal: { bumped: N }, material: { albedo, roughness, metallic, ao: g.base.ao }, emissive, fromGpu };
+  if (kind === 'clouds' || kind === 'sun') {
+    // Emissive studies: their colour replaces the lit surface (no light, no ambient, no emissive term).
+    const emission = kind === 'clouds'
+      ? cloudsColor(fieldOf('fbm')[0], hexToLinear(params.skyColor) as Vec3, hexToLinear(params.cloudColor) as Vec3, params.cloudCover, params.cloudSoftness)
+      : sunColor(fieldOf('turbulence')[0], hexToLinear(params.sunColorA) as Vec3, hexToLinear(params.sunColorB) as Vec3, params.sunIntensity, dot(N, g.view), params.limbDarkening);
+    const shown = kind === 'clouds' ? emission : (toneMap(emission, params.exposure, toneMapping) as Vec3);
+    return {
+      ...base, lights: [], ambient: [0, 0, 0], study: { kind, emission, reflection: null },
+      color: { linear: emission, toneMapped: shown, srgb: shown.map((c) => linearToSrgb(clamp01(c)) * 255) as Vec3 },
+    };
+  }
+  let reflection: Vec3 | null = null;
+  if (kind === 'marble') albedo = marbleAlbedo(fieldOf('marble')[0], hexToLinear(params.marbleColorA) as Vec3, hexToLinear(params.marbleColorB) as Vec3, params.marbleSharpness);
+  if (kind === 'water') {
+    albedo = hexToLinear(params.waterColor) as Vec3;
+    metallic = 0;
+    const sky = hexToLinear(params.skyColor) as Vec3;
+    reflection = fresnelSchlick(clamp01(dot(N, g.view)), [0.02, 0.02, 0.02]).map((f, i) => f * sky[i]) as Vec3;
+  }
+
   // Lights (lighting/point-lights.glsl, brdf/terms.glsl).
   const lights: MirrorLight[] = [];
   const linear: Vec3 = [0, 0, 0];
@@ -180,11 +231,11 @@ export function mirrorShading(params: Readonly<Params>, g: MirrorInputs): Mirror
     ambient = g.gpuAmbient;
     fromGpu.push('ambient');
   }
-  for (let i = 0; i < 3; i++) linear[i] += ambient[i];
-  const toneMapped = toneMap(linear, params.exposure, TONEMAPS[params.toneMapping] ?? TONEMAP_REINHARD) as Vec3;
+  for (let i = 0; i < 3; i++) linear[i] += ambient[i] + emissive[i] + (reflection?.[i] ?? 0);
+  const toneMapped = toneMap(linear, params.exposure, toneMapping) as Vec3;
   const srgb = toneMapped.map((c) => linearToSrgb(clamp01(c)) * 255) as Vec3;
   return {
-    noise, fractal: fractalValue, height, clamped, layers: weights, normal: { bumped: N },
-    material: { albedo, roughness, metallic, ao: g.base.ao }, lights, ambient, color: { linear, toneMapped, srgb }, fromGpu,
+    ...base, material: { albedo, roughness, metallic, ao: g.base.ao }, lights, ambient,
+    study: kind ? { kind, emission: null, reflection } : null, color: { linear, toneMapped, srgb },
   };
 }

@@ -50,6 +50,8 @@ export interface Inspection {
   material: { albedo: Vec3; roughness: number; metallic: number; ao: number; base: { albedo: Vec3; roughness: number; metallic: number; ao: number } } | null;
   lights: InspectLight[];
   ambient: Vec3 | null;
+  /** The glTF emissive term (emissiveFactor · emissive_strength · emissive texel, linear), added to the lit colour. */
+  emissive: Vec3 | null;
   environment: string;
   color: { linear: Vec3 | null; exposure: number; exposed: Vec3 | null; toneMapped: Vec3 | null; srgb: Vec3 | null };
   bump: BumpMagnifier | null;
@@ -127,7 +129,7 @@ function surfaceInspection(slots: Float32Array[], read: InspectPixels, params: R
   if (!covered) {
     return {
       ...base, position: null, world: null, footprint: null, noise: null, fractal: null, height: null, threshold: null, clamped: null,
-      normal: null, layers: null, material: null, lights: [], ambient: null, bump: null, cpu: null,
+      normal: null, layers: null, material: null, lights: [], ambient: null, emissive: null, bump: null, cpu: null,
       color: { linear: null, exposure: params.exposure, exposed: null, toneMapped: null, srgb: null },
     };
   }
@@ -167,6 +169,7 @@ function surfaceInspection(slots: Float32Array[], read: InspectPixels, params: R
   const cpu = mirrorShading(params, {
     p, footprint, world, view: v3(c(SLOT.VIEW)), normal: normal.shading, base: baseMaterial,
     masks: { dirt: mDirt, roughness: mRough, albedo: mAlbedo, metallic: mMetal, bump: mBump, relief: mRelief },
+    emissive: { factor: v3(c(SLOT.EMISSIVE)), texel: v3(c(SLOT.EMISSIVE_TEXEL)) },
     procedural, deformed: deformedFlag > 0.5, gpuBumped: normal.bumped, gpuAmbient: v3(c(SLOT.AMBIENT)),
   });
   return {
@@ -184,6 +187,7 @@ function surfaceInspection(slots: Float32Array[], read: InspectPixels, params: R
     material: { albedo: v3(albedo), roughness: albedo[3], metallic: material[0], ao: material[1], base: baseMaterial },
     lights,
     ambient: shaded ? v3(c(SLOT.AMBIENT)) : null,
+    emissive: shaded ? [0, 1, 2].map((i) => c(SLOT.EMISSIVE)[i] * c(SLOT.EMISSIVE_TEXEL)[i]) as Vec3 : null,
     color: {
       linear: shaded ? v3(linear) : null,
       exposure: params.exposure,

@@ -27,9 +27,11 @@ export const SLOT = {
   LIGHTS: 28,
   LAYERS: 44,
   DEPTH: 45,
+  EMISSIVE: 46,
+  EMISSIVE_TEXEL: 47,
 } as const;
 
-export const INSPECT_SLOTS = 46;
+export const INSPECT_SLOTS = 48;
 /** Four float targets per draw (the WebGL 2 minimum of MAX_DRAW_BUFFERS). */
 export const SLOTS_PER_PAGE = 4;
 export const INSPECT_PAGES = Math.ceil(INSPECT_SLOTS / SLOTS_PER_PAGE);

@@ -6,6 +6,7 @@ import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
 import { PNG } from 'pngjs';
 import { Document, NodeIO } from '@gltf-transform/core';
+import { KHRMaterialsEmissiveStrength } from '@gltf-transform/extensions';
 import { boot, openLearnMenu, waitIdle } from './util';
 import type { Inspection } from '../../src/inspect/inspection';
 
@@ -239,4 +240,57 @@ test('blended (glass) pixels: the front surface, the layers behind it and what t
     else expect(close(b.behind.srgb, [13, 13, 13], 1), `${x}: background behind`).toBe(true);
   }
   expect([...seen].sort()).toEqual(['1 over background', '1 over opaque', '2 over background', '2 over opaque', 'opaque']);
+});
+
+/** cpu.color agrees with the GPU's: sRGB within 1.5/255, linear within 1e-3 + 0.5 %. */
+function expectColorsAgree(r: Inspection, where: string): void {
+  const cpu = r.cpu!;
+  expect(close(r.color.srgb!, cpu.color.srgb, 1.5), `${where}: sRGB GPU ${r.color.srgb!.map((v) => v.toFixed(1))} vs CPU ${cpu.color.srgb.map((v) => v.toFixed(1))}`).toBe(true);
+  if (r.color.linear) r.color.linear.forEach((v, i) => expect(Math.abs(v - cpu.color.linear[i]), `${where}: linear ${i}`).toBeLessThan(1e-3 + 5e-3 * Math.abs(v)));
+}
+
+test('the CPU mirror follows the nature studies: clouds, sun, marble and water agree with the GPU', async ({ page }) => {
+  test.setTimeout(180_000);
+  for (const study of ['clouds', 'sun', 'marble', 'water']) {
+    await boot(page, `${SPHERE}&study=${study}&environment=none`);
+    await page.evaluate(() => window.patina.time(2)); // the sun and the water move: a fixed time stops the frames
+    await waitIdle(page);
+    let covered = 0;
+    for (const [x, y] of [...OBJECT_PIXELS, [160, 200], [100, 150], [220, 150]] as [number, number][]) {
+      const r = await inspect(page, x, y);
+      if (!r.covered) continue;
+      covered++;
+      const where = `${study} ${x},${y}`;
+      expect(r.cpu!.study?.kind, where).toBe(study);
+      expect(r.cpu!.fromGpu, where).toEqual([]);
+      if (study === 'marble' || study === 'water') expect(close(r.material!.albedo, r.cpu!.material.albedo, 1e-3), `${where} albedo ${r.material!.albedo} vs ${r.cpu!.material.albedo}`).toBe(true);
+      expectColorsAgree(r, where);
+    }
+    expect(covered, study).toBeGreaterThanOrEqual(3);
+  }
+});
+
+test('the CPU mirror adds the glTF emissive term (KHR_materials_emissive_strength included) as the GPU does', async ({ page }) => {
+  await boot(page, 'controls=0&environment=none');
+  const doc = new Document();
+  const buffer = doc.createBuffer('data');
+  const acc = (type: 'VEC3' | 'SCALAR', a: Float32Array | Uint16Array) => doc.createAccessor().setType(type).setBuffer(buffer).setArray(a);
+  const material = doc.createMaterial('glow').setBaseColorFactor([0.5, 0.3, 0.2, 1]).setMetallicFactor(0).setRoughnessFactor(0.6).setEmissiveFactor([0.1, 0.25, 0.05]);
+  const strength = doc.createExtension(KHRMaterialsEmissiveStrength).createEmissiveStrength().setEmissiveStrength(2);
+  material.setExtension('KHR_materials_emissive_strength', strength);
+  const prim = doc.createPrimitive().setMaterial(material)
+    .setAttribute('POSITION', acc('VEC3', new Float32Array([-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0])))
+    .setAttribute('NORMAL', acc('VEC3', new Float32Array([0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1])))
+    .setIndices(acc('SCALAR', new Uint16Array([0, 1, 2, 0, 2, 3])));
+  doc.createScene('scene').addChild(doc.createNode('glow').setMesh(doc.createMesh('glow').addPrimitive(prim)));
+  await loadGlb(page, 'glow.glb', Buffer.from(await new NodeIO().registerExtensions([KHRMaterialsEmissiveStrength]).writeBinary(doc)));
+  await waitIdle(page);
+  for (const [x, y] of [[160, 120], [130, 100], [190, 140]] as [number, number][]) {
+    const r = await inspect(page, x, y);
+    const where = `${x},${y}`;
+    expect(r.covered, where).toBe(true);
+    expect(close(r.emissive!, [0.2, 0.5, 0.1], 1e-6), `${where} GPU emissive ${r.emissive}`).toBe(true);
+    expect(close(r.cpu!.emissive, [0.2, 0.5, 0.1], 1e-6), `${where} CPU emissive ${r.cpu!.emissive}`).toBe(true);
+    expectColorsAgree(r, where);
+  }
 });

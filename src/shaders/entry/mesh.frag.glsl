@@ -213,6 +213,7 @@ void bakeTargets(SurfacePoint s, vec3 emission, float alpha) {
 #else
 // The inspector's records cost nothing outside its pass.
 #define inspectRecordSurface(s)
+#define inspectRecordEmissive(factors, texels)
 #define inspectRecordField(p, footprint, np, field)
 #define inspectRecordHeight(f, height, threshold)
 #define inspectRecordLayers(field, l, m)
@@ -371,6 +372,7 @@ void shadeFragment() {
   vec3 V = normalize(u_cameraPosition - v_worldPosition);
   SurfacePoint s = materialSurface(v_worldPosition, shadingNormal(uv0, uv1), V, baseColor, factors, texels, overrideMaterial());
   inspectRecordSurface(s);
+  inspectRecordEmissive(factors, texels);
 
 #ifdef PROCEDURAL
   // ---- Procedural imperfections: one noise field, every layer (thesis chapter 3) ----------

@@ -7,6 +7,7 @@
 //                                           fragment at or nearer than u_inspectPeel (the depth of
 //                                           the blended layer read before: the next one is peeled)
 //   inspectRecordSurface(s)                 the material before the layers, V, the world position
+//   inspectRecordEmissive(factors, texels)  the glTF emissive term's factor and texel
 //   inspectRecordField(p, footprint, np, field)  the noise-space position, its pixel footprint, the field
 //   inspectRecordHeight(f, height, threshold)    the bump's fractal, the clamped height (value, gradient)
 //   inspectRecordLayers(field, l, masks)    each layer's placement mask and weight
@@ -58,7 +59,9 @@
 #define INSPECT_SLOT_LIGHTS 28     // 4 slots per light: (NdotL, D, G, on), (F, NdotV), (kd, NdotH), (contribution, VdotH)
 #define INSPECT_SLOT_LAYERS 44     // each layer's weight (mask included): dirt, roughness, albedo, metallic
 #define INSPECT_SLOT_DEPTH 45      // gl_FragCoord.z, 1 if the material blends (alphaMode BLEND), 0, 0
-#define INSPECT_SLOTS 46
+#define INSPECT_SLOT_EMISSIVE 46   // emissiveFactor · emissive_strength, 0
+#define INSPECT_SLOT_EMISSIVE_TEXEL 47 // the emissive texture's sample (1 without one), 0
+#define INSPECT_SLOTS 48
 #define INSPECT_PAGES 12           // four slots per page
 
 vec4 inspectSlots[INSPECT_SLOTS];
@@ -82,6 +85,11 @@ void inspectRecordSurface(SurfacePoint s) {
   inspectSlots[INSPECT_SLOT_BASE] = vec4(s.albedo, s.roughness);
   inspectSlots[INSPECT_SLOT_BASE2] = vec4(s.metallic, s.ao, 0.0, 0.0);
   inspectSurface = s;
+}
+
+void inspectRecordEmissive(GltfFactors f, GltfTexels t) {
+  inspectSlots[INSPECT_SLOT_EMISSIVE] = vec4(f.emissive, 0.0);
+  inspectSlots[INSPECT_SLOT_EMISSIVE_TEXEL] = vec4(t.emissive, 0.0);
 }
 
 #ifdef PROCEDURAL

@@ -123,8 +123,14 @@ export function renderCard(card: HTMLElement, r: Inspection, close: () => void):
     }
     parts.push(table('Lights (Cook-Torrance)', ['light', 'N·L', 'D', 'G', 'F', 'k_d', 'contribution'], rows));
   }
+  const study = cpu?.study;
+  const studyRows: Cell[][] = !study ? [] : study.emission
+    ? [[`${study.kind} study: emission (replaces the lit colour)`, null, study.emission]]
+    : [[`${study.kind} study${study.reflection ? ': sky reflection (Fresnel)' : ': sets the albedo'}`, null, study.reflection]];
   parts.push(table('Colour', ['', 'GPU', 'CPU'], [
+    ...studyRows,
     [r.environment === 'none' ? 'ambient (strength·albedo·AO)' : `environment (${r.environment})`, r.ambient, cpu?.ambient],
+    ['emissive (glTF factor × texture)', r.emissive, cpu?.emissive],
     ['linear, before exposure', r.color.linear, cpu?.color.linear],
     [`× exposure ${fmt(r.color.exposure)}`, r.color.exposed, null],
     ['tone-mapped', r.color.toneMapped, cpu?.color.toneMapped],

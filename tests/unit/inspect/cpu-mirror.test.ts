@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { defaults, type Params } from '../../../src/params/schema';
 import { mirrorShading, type MirrorInputs } from '../../../src/inspect/cpu-mirror';
 import { cookTorrance, linearToSrgb, toneMap, TONEMAP_REINHARD } from '../../../src/math/brdf';
+import { hexToLinear } from '../../../src/render/uniforms';
 import { fbm, octaveSums } from '../../../src/math/noise';
 
 const params = (over: Partial<Params>): Params => ({ ...defaults(), environment: 'none', ...over }) as Params;
@@ -16,6 +17,7 @@ const inputs = (over: Partial<MirrorInputs> = {}): MirrorInputs => ({
   masks: { dirt: 1, roughness: 1, albedo: 1, metallic: 1, bump: 1, relief: 1 },
   procedural: true,
   deformed: false,
+  emissive: { factor: [0, 0, 0], texel: [1, 1, 1] },
   gpuBumped: [0, 0, 1],
   gpuAmbient: [9, 9, 9],
   ...over,
@@ -80,5 +82,52 @@ describe('mirrorShading', () => {
     const w = Math.min(1, Math.max(0, 4 * r.noise!.fbm + 0.5));
     expect(r.layers.dirt).toBeCloseTo(w, 12);
     r.material.albedo.forEach((v, i) => expect(v).toBeCloseTo(inputs().base.albedo[i] * (1 - w), 12));
+  });
+
+  it('the emissive term is factor × texel, added to the lit colour before tone mapping', () => {
+    const p = params({ toneMapping: 'reinhard' });
+    const plain = mirrorShading(p, inputs());
+    const glow = mirrorShading(p, inputs({ emissive: { factor: [0, 0.8, 0], texel: [1, 0.5, 1] } }));
+    expect(glow.emissive).toEqual([0, 0.4, 0]);
+    expect(glow.color.linear[1] - plain.color.linear[1]).toBeCloseTo(0.4, 12);
+    expect(glow.color.linear[0]).toBeCloseTo(plain.color.linear[0], 12);
+  });
+
+  it('clouds: the fBm mixes sky and cloud colour, shown without lights or tone mapping', () => {
+    const p = params({ study: 'clouds', cloudCover: 0.5, cloudSoftness: 0.35, skyColor: '#3f7fcf', cloudColor: '#ffffff' });
+    const r = mirrorShading(p, inputs());
+    const t = Math.min(1, Math.max(0, (r.noise!.fbm * 0.5 + 0.5 - (0.5 - 0.175)) / 0.35));
+    const k = t * t * (3 - 2 * t);
+    const sky = hexToLinear('#3f7fcf');
+    r.color.linear.forEach((v, i) => expect(v).toBeCloseTo(sky[i] + (1 - sky[i]) * k, 10));
+    r.color.srgb.forEach((v, i) => expect(v).toBeCloseTo(linearToSrgb(r.color.linear[i]) * 255, 8));
+    expect(r.lights).toEqual([]);
+    expect(r.study!.kind).toBe('clouds');
+  });
+
+  it('sun: turbulence mixes the two colours, times the limb darkening, tone-mapped', () => {
+    const p = params({ study: 'sun', limbDarkening: 0.6, sunIntensity: 1.6, toneMapping: 'reinhard' });
+    const g = inputs({ view: [0, 0, 1] });
+    const r = mirrorShading(p, g);
+    const limb = 1 - 0.6 * (1 - g.normal[2]);
+    const [a, b] = [hexToLinear(p.sunColorA), hexToLinear(p.sunColorB)];
+    const t = Math.min(1, Math.max(0, 2 * r.noise!.turbulence));
+    r.color.linear.forEach((v, i) => expect(v).toBeCloseTo(1.6 * (a[i] + (b[i] - a[i]) * t) * limb, 10));
+    const tm = toneMap(r.color.linear, p.exposure, TONEMAP_REINHARD);
+    r.color.srgb.forEach((v, i) => expect(v).toBeCloseTo(linearToSrgb(tm[i]) * 255, 8));
+  });
+
+  it('marble sets the vein albedo from |sin|; water its colour, no metal, plus the sky Fresnel reflection', () => {
+    const marble = mirrorShading(params({ study: 'marble', marbleSharpness: 6 }), inputs());
+    const v = Math.pow(Math.min(1, Math.max(0, 1 - marble.noise!.marble)), 6);
+    const [sa, vb] = [hexToLinear(defaults().marbleColorA as string), hexToLinear(defaults().marbleColorB as string)];
+    marble.material.albedo.forEach((x, i) => expect(x).toBeCloseTo(sa[i] + (vb[i] - sa[i]) * v, 10));
+    const g = inputs({ base: { albedo: [0.6, 0.5, 0.4], roughness: 0.5, metallic: 1, ao: 1 } });
+    const water = mirrorShading(params({ study: 'water' }), g);
+    expect(water.material.metallic).toBe(0);
+    expect(water.material.albedo).toEqual(hexToLinear(defaults().waterColor as string));
+    const m = 1 - g.normal[2];
+    const sky = hexToLinear(defaults().skyColor as string);
+    water.study!.reflection!.forEach((x, i) => expect(x).toBeCloseTo((0.02 + 0.98 * m ** 5) * sky[i], 10));
   });
 });

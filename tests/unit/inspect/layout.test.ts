@@ -22,7 +22,7 @@ describe('inspector slot layout', () => {
     expect(INSPECT_PAGES * SLOTS_PER_PAGE).toBeGreaterThanOrEqual(INSPECT_SLOTS);
     expect(SLOT.LIGHTS + 4 * 4).toBe(SLOT.LAYERS);
     expect(SLOT.LAYERS + 1).toBe(SLOT.DEPTH);
-    expect(SLOT.DEPTH + 1).toBe(INSPECT_SLOTS);
+    expect(SLOT.EMISSIVE_TEXEL + 1).toBe(INSPECT_SLOTS);
     expect(SLOT.OCTAVES + 8).toBe(SLOT.LIGHTS);
   });
 });
