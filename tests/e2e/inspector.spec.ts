@@ -178,6 +178,36 @@ test('a click on the canvas inspects that pixel (a drag orbits instead)', async 
   await expect(page.locator('.inspector-card h2')).toHaveText('Pixel 300, 380'); // the drag inspected nothing
 });
 
+test('the card opens clear of the control panel and the crosshair, fully on screen (1100×700, pixel left of centre)', async ({ page }) => {
+  await page.setViewportSize({ width: 1100, height: 700 });
+  await boot(page, 'model=sphere&bumpOn=1');
+  await waitIdle(page);
+  await page.locator('#inspect-toggle').click();
+  const view = (await page.locator('#view').boundingBox())!;
+  const panel = (await page.locator('#panel').boundingBox())!;
+  expect(panel.width).toBeGreaterThan(100); // the panel is open
+  const intersects = (a: { x: number; y: number; width: number; height: number }, b: typeof a) =>
+    a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+  for (const [x, y] of [[view.width / 2 - 120, view.height / 2], [view.width / 2 - 40, view.height / 2 + 60], [view.width / 2 - 250, view.height / 2 - 80]]) {
+    await page.mouse.click(view.x + x, view.y + y);
+    await expect(page.locator('.inspector-card h2')).toHaveText(`Pixel ${Math.round(x)}, ${Math.round(y)}`);
+    const card = (await page.locator('.inspector-card').boundingBox())!;
+    const cross = (await page.locator('.inspector-crosshair').boundingBox())!;
+    const where = `pixel ${x},${y}: card ${JSON.stringify(card)}`;
+    expect(intersects(card, panel), `${where} vs panel ${JSON.stringify(panel)}`).toBe(false);
+    expect(intersects(card, cross), `${where} vs crosshair ${JSON.stringify(cross)}`).toBe(false);
+    expect(card.x >= 0 && card.y >= 0 && card.x + card.width <= 1100 && card.y + card.height <= 700, where).toBe(true);
+    // The CPU column's header is on the card, not under something else.
+    const cpu = page.locator('.inspector-card thead th', { hasText: /^CPU$/ }).first();
+    await cpu.scrollIntoViewIfNeeded();
+    expect(await cpu.evaluate((th) => {
+      const r = th.getBoundingClientRect();
+      return document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2) === th;
+    }), where).toBe(true);
+    await page.locator('.inspector-card button', { hasText: 'Close' }).click();
+  }
+});
+
 /** Loads a GLB through patina.load (a File, as a drop gives it). */
 async function loadGlb(page: Page, name: string, bytes: Buffer): Promise<void> {
   await page.evaluate(async ([name, b64]) => {

@@ -8,6 +8,7 @@ import type { App } from '../../app';
 import type { ParamStore } from '../../params/store';
 import { inspectAt } from '../../inspect/inspect';
 import { renderCard } from './card';
+import { crosshairZone, placeCard, type Rect } from './placement';
 
 /** Pointer travel (CSS px) below which a press on the canvas is a click, not an orbit drag. */
 const CLICK_SLOP = 4;
@@ -96,7 +97,7 @@ export class InspectorUi {
     try {
       const result = await inspectAt(this.app, this.store.get(), this.x, this.y);
       renderCard(this.card, result, () => this.closeCard(true));
-      this.keepClearOfCrosshair();
+      this.placeCard();
     } catch (e) {
       this.card.replaceChildren(Object.assign(document.createElement('p'), { textContent: `Could not inspect this pixel: ${e instanceof Error ? e.message : String(e)}` }));
     } finally {
@@ -105,17 +106,26 @@ export class InspectorUi {
     }
   }
 
-  /** The card starts at the left edge; over the crosshair it moves to the crosshair's other side where that fits. */
-  private keepClearOfCrosshair(): void {
+  /**
+   * Puts the card where it covers neither the control panel, the toolbar, nor the crosshair and
+   * the square around it where a drag after the click starts (placement.ts), fully in the window;
+   * where it does not fit whole it gets the free rectangle that shows most of it, and scrolls.
+   */
+  private placeCard(): void {
     const card = this.card;
-    card.style.left = '';
-    const box = card.getBoundingClientRect();
+    Object.assign(card.style, { left: '0px', top: '0px', maxWidth: 'none', maxHeight: 'none' });
+    const natural = card.getBoundingClientRect();
     const cross = this.crosshair.getBoundingClientRect();
     const x = cross.left + cross.width / 2;
-    if (x < box.left - 12 || x > box.right + 12) return;
-    const right = x + 24;
-    if (right + box.width <= window.innerWidth - 8) card.style.left = `${right}px`;
-    else if (x - 24 - box.width >= 8) card.style.left = `${x - 24 - box.width}px`;
+    const y = cross.top + cross.height / 2;
+    const obstacles: Rect[] = [crosshairZone(x, y)];
+    for (const id of ['panel', 'toolbar']) {
+      const e = document.getElementById(id);
+      if (e && !e.hidden) obstacles.push(e.getBoundingClientRect());
+    }
+    const place = placeCard({ width: natural.width, height: natural.height }, { width: window.innerWidth, height: window.innerHeight }, obstacles, { x, y });
+    if (!place) return void Object.assign(card.style, { left: '', top: '', maxWidth: '', maxHeight: '' }); // no free room: the stylesheet's place
+    Object.assign(card.style, { left: `${place.left}px`, top: `${place.top}px`, maxWidth: `${place.maxWidth}px`, maxHeight: `${place.maxHeight}px` });
   }
 
   private closeCard(refocus: boolean): void {
