@@ -107,9 +107,10 @@ export class InspectorUi {
   }
 
   /**
-   * Puts the card where it covers neither the control panel, the toolbar, nor the crosshair and
-   * the square around it where a drag after the click starts (placement.ts), fully in the window;
-   * where it does not fit whole it gets the free rectangle that shows most of it, and scrolls.
+   * Puts the card where it covers neither the control panel, the toolbar, the noise lab or tour
+   * panel, nor the crosshair and the square around it where a drag after the click starts
+   * (placement.ts), fully in the window; where it does not fit whole it gets the free rectangle
+   * that shows most of it, and scrolls.
    */
   private placeCard(): void {
     const card = this.card;
@@ -119,10 +120,8 @@ export class InspectorUi {
     const x = cross.left + cross.width / 2;
     const y = cross.top + cross.height / 2;
     const obstacles: Rect[] = [crosshairZone(x, y)];
-    for (const id of ['panel', 'toolbar']) {
-      const e = document.getElementById(id);
-      if (e && !e.hidden) obstacles.push(e.getBoundingClientRect());
-    }
+    // The panels drawn over the card (hidden ones measure 0 × 0 and are skipped).
+    for (const e of document.querySelectorAll('#panel, #toolbar, .lab-panel, .tour-panel')) obstacles.push(e.getBoundingClientRect());
     const place = placeCard({ width: natural.width, height: natural.height }, { width: window.innerWidth, height: window.innerHeight }, obstacles, { x, y });
     if (!place) return void Object.assign(card.style, { left: '', top: '', maxWidth: '', maxHeight: '' }); // no free room: the stylesheet's place
     Object.assign(card.style, { left: `${place.left}px`, top: `${place.top}px`, maxWidth: `${place.maxWidth}px`, maxHeight: `${place.maxHeight}px` });

@@ -10,7 +10,7 @@ const assembled = entries.map((e) => resolveIncludes(e, sources).code).join('\n'
 
 /** Uniforms the engine sets itself (camera, transforms, the glTF material, the clock). */
 const ENGINE_UNIFORMS = new Set([
-  'u_model', 'u_normalMatrix', 'u_viewProjection', 'u_cameraPosition', 'u_time', 'u_inspectPage', 'u_modelOrigin', 'u_modelRadius', 'u_gridSpacing', 'u_gridHalfSize', 'u_waterHeightMap',
+  'u_model', 'u_normalMatrix', 'u_viewProjection', 'u_cameraPosition', 'u_time', 'u_inspectPage', 'u_inspectPeel', 'u_modelOrigin', 'u_modelRadius', 'u_gridSpacing', 'u_gridHalfSize', 'u_waterHeightMap',
   'u_baseColorFactor', 'u_metallicFactor', 'u_roughnessFactor', 'u_normalScale', 'u_occlusionStrength', 'u_emissive', 'u_alphaCutoff',
   'u_baseColorMap', 'u_metallicRoughnessMap', 'u_normalMap', 'u_occlusionMap', 'u_emissiveMap',
   'u_baseColorUvTransform', 'u_metallicRoughnessUvTransform', 'u_normalUvTransform', 'u_occlusionUvTransform', 'u_emissiveUvTransform',
