@@ -11,6 +11,7 @@
 
 import type { MeshPass, Renderer, Frame } from '../render/renderer';
 import { INSPECT_PAGES, INSPECT_SLOTS, SLOT, SLOTS_PER_PAGE } from './layout';
+import { createInspectTarget } from './targets';
 import './inspect-shaders'; // registers the INSPECT pass before it compiles
 
 /** The slots of the 3×3 pixels around the inspected one: `slots[j * 3 + i]` is pixel (x − 1 + i, y − 1 + j) in GL rows (bottom-up). */
@@ -37,38 +38,6 @@ const TARGET = 4;
 const CENTRE = 4;
 /** Blended layers read at most over one pixel (a glass's front and back faces, and one more of each). */
 export const MAX_BLEND_LAYERS = 4;
-
-/** A TARGET × TARGET framebuffer with a 24-bit depth buffer and `count` colour targets of `format`. */
-function smallTarget(gl: WebGL2RenderingContext, format: number, count: number): { fbo: WebGLFramebuffer; dispose: () => void } {
-  const fbo = gl.createFramebuffer()!;
-  const textures: WebGLTexture[] = [];
-  const depth = gl.createRenderbuffer()!;
-  gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-  const attachments: number[] = [];
-  for (let t = 0; t < count; t++) {
-    const tex = gl.createTexture()!;
-    textures.push(tex);
-    gl.bindTexture(gl.TEXTURE_2D, tex);
-    gl.texStorage2D(gl.TEXTURE_2D, 1, format, TARGET, TARGET);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + t, gl.TEXTURE_2D, tex, 0);
-    attachments.push(gl.COLOR_ATTACHMENT0 + t);
-  }
-  gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-  gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, TARGET, TARGET);
-  gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-  gl.drawBuffers(attachments);
-  const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
-  const dispose = () => {
-    gl.deleteFramebuffer(fbo);
-    for (const t of textures) gl.deleteTexture(t);
-    gl.deleteRenderbuffer(depth);
-  };
-  if (status !== gl.FRAMEBUFFER_COMPLETE) {
-    dispose();
-    throw new Error(`the pixel inspector's targets are incomplete (status 0x${status.toString(16)})`);
-  }
-  return { fbo, dispose };
-}
 
 /**
  * Reads the inspector's slots around GL pixel (x, y); with `blended`, also the blended layers over
@@ -113,7 +82,7 @@ export function readInspectPixels(gl: WebGL2RenderingContext, renderer: Renderer
     return slots;
   };
 
-  const floats = smallTarget(gl, gl.RGBA32F, SLOTS_PER_PAGE);
+  const floats = createInspectTarget(gl, gl.RGBA32F, SLOTS_PER_PAGE, TARGET, TARGET);
   let slots: Float32Array[] = [];
   const layers: Float32Array[][] = [];
   let behind: InspectPixels['behind'] = null;
@@ -134,7 +103,7 @@ export function readInspectPixels(gl: WebGL2RenderingContext, renderer: Renderer
     floats.dispose();
   }
   if (layers.length) {
-    const bytes = smallTarget(gl, gl.RGBA8, 1);
+    const bytes = createInspectTarget(gl, gl.RGBA8, 1, TARGET, TARGET);
     try {
       const stats = renderer.render(frame, { defines: {}, origin, draws: 'behind' });
       shaderError ??= stats.shaderError;

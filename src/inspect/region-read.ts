@@ -9,6 +9,7 @@
 
 import type { Frame, MeshPass, Renderer } from '../render/renderer';
 import { INSPECT_SLOTS, SLOTS_PER_PAGE } from './layout';
+import { createInspectTarget } from './targets';
 import './inspect-shaders'; // registers the INSPECT pass before it compiles
 
 /** A device-pixel rectangle of the frame, GL rows (origin bottom left). */
@@ -34,28 +35,10 @@ export function readInspectRegions(gl: WebGL2RenderingContext, renderer: Rendere
   const width = Math.max(2, ...rects.map((r) => r.width + (r.x & 1)));
   const height = Math.max(2, ...rects.map((r) => r.height + (r.y & 1)));
   const previous = gl.getParameter(gl.FRAMEBUFFER_BINDING) as WebGLFramebuffer | null;
-  const fbo = gl.createFramebuffer()!;
-  const textures: WebGLTexture[] = [];
-  const depth = gl.createRenderbuffer()!;
   const regions: InspectRegion[] = rects.map((r) => ({ ...r, slots: new Map(), shaderError: null, ms: 0 }));
   let shaderError: string | null = null;
+  const target = createInspectTarget(gl, gl.RGBA32F, SLOTS_PER_PAGE, width, height);
   try {
-    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-    const attachments: number[] = [];
-    for (let t = 0; t < SLOTS_PER_PAGE; t++) {
-      const tex = gl.createTexture()!;
-      textures.push(tex);
-      gl.bindTexture(gl.TEXTURE_2D, tex);
-      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, width, height);
-      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + t, gl.TEXTURE_2D, tex, 0);
-      attachments.push(gl.COLOR_ATTACHMENT0 + t);
-    }
-    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
-    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-    gl.drawBuffers(attachments);
-    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
-    if (status !== gl.FRAMEBUFFER_COMPLETE) throw new Error(`the inspector's float targets are incomplete (status 0x${status.toString(16)})`);
     for (const region of regions)
       for (const page of pages) {
         const pass: MeshPass = {
@@ -77,9 +60,7 @@ export function readInspectRegions(gl: WebGL2RenderingContext, renderer: Rendere
     gl.drawBuffers([gl.COLOR_ATTACHMENT0]);
     gl.readBuffer(gl.COLOR_ATTACHMENT0);
     gl.bindFramebuffer(gl.FRAMEBUFFER, previous);
-    gl.deleteFramebuffer(fbo);
-    for (const t of textures) gl.deleteTexture(t);
-    gl.deleteRenderbuffer(depth);
+    target.dispose();
   }
   const ms = performance.now() - t0;
   for (const region of regions) Object.assign(region, { shaderError, ms });
