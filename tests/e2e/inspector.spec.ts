@@ -182,7 +182,9 @@ test('the card opens clear of the control panel and the crosshair, fully on scre
   await page.setViewportSize({ width: 1100, height: 700 });
   await boot(page, 'model=sphere&bumpOn=1');
   await waitIdle(page);
+  await openLearnMenu(page);
   await page.locator('#inspect-toggle').click();
+  await expect(page.locator('.inspector-crosshair')).toBeFocused(); // the inspector's chunk has loaded and listens
   const view = (await page.locator('#view').boundingBox())!;
   const panel = (await page.locator('#panel').boundingBox())!;
   expect(panel.width).toBeGreaterThan(100); // the panel is open
