@@ -3,8 +3,11 @@
 // slots, and writes four of them (page u_inspectPage) to four RGBA32F targets; the app draws
 // INSPECT_PAGES pages into a 3×3 target around the pixel and reads them back as floats.
 //
-//   inspectBegin()                          clears the slots (before shadeFragment())
+//   inspectBegin()                          clears the slots (before shadeFragment()); discards the
+//                                           fragment at or nearer than u_inspectPeel (the depth of
+//                                           the blended layer read before: the next one is peeled)
 //   inspectRecordSurface(s)                 the material before the layers, V, the world position
+//   inspectRecordEmissive(factors, texels)  the glTF emissive term's factor and texel
 //   inspectRecordField(p, footprint, np, field)  the noise-space position, its pixel footprint, the field
 //   inspectRecordHeight(f, height, threshold)    the bump's fractal, the clamped height (value, gradient)
 //   inspectRecordLayers(field, l, masks)    each layer's placement mask and weight
@@ -33,7 +36,7 @@
 #include "material/surface-point.glsl"
 
 #define INSPECT_SLOT_FRAG 0        // the colour the lit pass writes (premultiplied sRGB, alpha)
-#define INSPECT_SLOT_COVER 1       // (1 covered, 1 procedural, 1 exact noise, 1 deformed mesh)
+#define INSPECT_SLOT_COVER 1       // (1 covered, 1 procedural, 1 exact noise (0: the tiled volume), 1 deformed mesh)
 #define INSPECT_SLOT_WORLD 2       // world position, 0
 #define INSPECT_SLOT_VIEW 3        // V (to the eye), 0
 #define INSPECT_SLOT_NOISE_P 4     // noise-space p, footprint
@@ -55,7 +58,10 @@
 #define INSPECT_SLOT_OCTAVES 20    // 8 slots: (frequency, amplitude, weight, value) per octave
 #define INSPECT_SLOT_LIGHTS 28     // 4 slots per light: (NdotL, D, G, on), (F, NdotV), (kd, NdotH), (contribution, VdotH)
 #define INSPECT_SLOT_LAYERS 44     // each layer's weight (mask included): dirt, roughness, albedo, metallic
-#define INSPECT_SLOTS 45
+#define INSPECT_SLOT_DEPTH 45      // gl_FragCoord.z, 1 if the material blends (alphaMode BLEND), 0, 0
+#define INSPECT_SLOT_EMISSIVE 46   // emissiveFactor · emissive_strength, 0
+#define INSPECT_SLOT_EMISSIVE_TEXEL 47 // the emissive texture's sample (1 without one), 0
+#define INSPECT_SLOTS 48
 #define INSPECT_PAGES 12           // four slots per page
 
 vec4 inspectSlots[INSPECT_SLOTS];
@@ -66,6 +72,7 @@ float inspectFrequency, inspectAmplitude, inspectPersistence, inspectLacunarity;
 int inspectSeed;
 
 void inspectBegin() {
+  if (gl_FragCoord.z <= u_inspectPeel) discard;
   for (int i = 0; i < INSPECT_SLOTS; i++) inspectSlots[i] = vec4(0.0);
   fragColor = vec4(0.0);
   inspectSlots[INSPECT_SLOT_GEOMETRIC] = vec4(facingNormal(v_normal, frontFacing()), 0.0);
@@ -78,6 +85,11 @@ void inspectRecordSurface(SurfacePoint s) {
   inspectSlots[INSPECT_SLOT_BASE] = vec4(s.albedo, s.roughness);
   inspectSlots[INSPECT_SLOT_BASE2] = vec4(s.metallic, s.ao, 0.0, 0.0);
   inspectSurface = s;
+}
+
+void inspectRecordEmissive(GltfFactors f, GltfTexels t) {
+  inspectSlots[INSPECT_SLOT_EMISSIVE] = vec4(f.emissive, 0.0);
+  inspectSlots[INSPECT_SLOT_EMISSIVE_TEXEL] = vec4(t.emissive, 0.0);
 }
 
 #ifdef PROCEDURAL
@@ -133,15 +145,20 @@ void inspectRecordShaded(SurfacePoint s, vec3 ambient, vec3 color, float alpha) 
   inspectSlots[INSPECT_SLOT_TONEMAPPED] = vec4(toneMap(color, u_exposure), 0.0);
 }
 
-// Each octave of the noise loop (noise/fractal.glsl octaveSums), one by one.
+// Each octave of the noise loop, one by one: computed (noise/fractal.glsl octaveSums) or, with
+// NOISE_TILED (noiseQuality fast), the octave's texel of the tiled volume decoded as the sums'
+// loop decodes it (noise/fractal.glsl addTiledTexel, noise/tiled.glsl tiledTexel): n = 2 R t - R.
 void inspectOctaves() {
 #ifdef PROCEDURAL
   NoiseLattice lattice = noiseSeedLattice(inspectSeed);
   float f = inspectFrequency;
   float a = inspectAmplitude;
+#ifdef NOISE_TILED
+  vec3 tileP = inspectP * (TILED_TEXELS_PER_CELL / float(textureSize(u_noiseVolume, 0).x));
+#endif
   for (int i = 0; i < NOISE_OCTAVES; ++i) {
 #ifdef NOISE_TILED
-    float n = 0.0; // the fast noise's octaves live in the volume: only their sums are read back
+    float n = tiledTexel(u_noiseVolume, tileP, f, i, u_noiseTileOffsets[i]).r * (2.0 * TILED_VALUE_RANGE) - TILED_VALUE_RANGE;
 #else
     float n = cnoise(f * inspectP + lattice.phase, lattice.shift);
 #endif
@@ -191,6 +208,11 @@ void inspectEnd() {
   float deformed = 0.0;
 #endif
   inspectSlots[INSPECT_SLOT_COVER] = vec4(1.0, procedural, exact, deformed);
+#if ALPHA_MODE == ALPHA_MODE_BLEND
+  inspectSlots[INSPECT_SLOT_DEPTH] = vec4(gl_FragCoord.z, 1.0, 0.0, 0.0);
+#else
+  inspectSlots[INSPECT_SLOT_DEPTH] = vec4(gl_FragCoord.z, 0.0, 0.0, 0.0);
+#endif
   inspectOctaves();
   inspectLights();
   int base = 4 * u_inspectPage;

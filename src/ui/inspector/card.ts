@@ -65,6 +65,16 @@ export function renderCard(card: HTMLElement, r: Inspection, close: () => void):
     return;
   }
   parts.push(el('p', `GPU read-back of the same shader variant (${r.gpu.pages} passes, ${r.gpu.ms.toFixed(0)} ms) beside the CPU mirror (src/math).`, 'inspector-note'));
+  if (r.blend) {
+    const b = r.blend;
+    const behind = b.behind.opaque ? `the opaque surface (${fmt(b.behind.opaque.world)})` : 'the floor or background';
+    parts.push(el('p', `Blended (glass): ${b.layers.length} surface${b.layers.length > 1 ? 's' : ''} over ${behind}. The tables below describe the front one; the screen colour is each premultiplied colour over the rest: L₀ + (1 − a₀)(L₁ + … + behind).`, 'inspector-note'));
+    parts.push(table('Blended surfaces, front first', ['', 'alpha', 'own sRGB', '× alpha', 'depth'], [
+      ...b.layers.map((l, i): Cell[] => [i === 0 ? 'front' : `behind it ${i}`, l.alpha, l.srgb, l.premultiplied, l.depth]),
+      ['what they cover', null, b.behind.srgb, null, null],
+      ['on screen', b.coverage, r.color.srgb, null, null],
+    ]));
+  }
   if (r.noise) {
     parts.push(table('Noise at p', ['', 'GPU', 'CPU'], [
       ['position p', r.position, null],
@@ -73,8 +83,8 @@ export function renderCard(card: HTMLElement, r: Inspection, close: () => void):
       ['turbulence', r.noise.turbulence, cpu?.noise?.turbulence],
       ['marble', r.noise.marble, cpu?.noise?.marble],
     ]));
-    parts.push(table('Octaves (a·w·n sums to fBm)', ['i', 'frequency', 'amplitude', 'band-limit w', 'n GPU', 'n CPU'], r.noise.octaves.map((o, i) => [
-      i, o.frequency, o.amplitude, o.weight, r.noise!.exact ? o.value : 'in volume', cpu?.noise?.octaves[i]?.value,
+    parts.push(table(`Octaves (a·w·n sums to fBm)${r.noise.exact ? '' : '; GPU n read from the fast noise volume, CPU n the exact noise'}`, ['i', 'frequency', 'amplitude', 'band-limit w', 'n GPU', 'n CPU'], r.noise.octaves.map((o, i) => [
+      i, o.frequency, o.amplitude, o.weight, o.value, cpu?.noise?.octaves[i]?.value,
     ])));
     parts.push(table('Height', ['', 'GPU', 'CPU'], [
       ['fractal f', r.fractal, cpu?.fractal],
@@ -113,8 +123,14 @@ export function renderCard(card: HTMLElement, r: Inspection, close: () => void):
     }
     parts.push(table('Lights (Cook-Torrance)', ['light', 'N·L', 'D', 'G', 'F', 'k_d', 'contribution'], rows));
   }
+  const study = cpu?.study;
+  const studyRows: Cell[][] = !study ? [] : study.emission
+    ? [[`${study.kind} study: emission (replaces the lit colour)`, null, study.emission]]
+    : [[`${study.kind} study${study.reflection ? ': sky reflection (Fresnel)' : ': sets the albedo'}`, null, study.reflection]];
   parts.push(table('Colour', ['', 'GPU', 'CPU'], [
+    ...studyRows,
     [r.environment === 'none' ? 'ambient (strength·albedo·AO)' : `environment (${r.environment})`, r.ambient, cpu?.ambient],
+    ['emissive (glTF factor × texture)', r.emissive, cpu?.emissive],
     ['linear, before exposure', r.color.linear, cpu?.color.linear],
     [`× exposure ${fmt(r.color.exposure)}`, r.color.exposed, null],
     ['tone-mapped', r.color.toneMapped, cpu?.color.toneMapped],
