@@ -23,7 +23,7 @@ import { createActions } from './ui/actions';
 import { startUrlSync } from './ui/url-sync';
 import { installHideKey } from './ui/hide-key';
 import { installHeightEditorButton } from './ui/height-editor-button';
-import { watchPanelInsets } from './ui/view-insets';
+import { watchPanelInsets, watchToolbarBottom } from './ui/view-insets';
 import type { FrameMonitor } from './ui/monitor';
 import { EmbedBridge, discoverParentOrigin } from './embed/bridge';
 import { OriginPolicy, eventMessage } from './embed/protocol';
@@ -193,6 +193,7 @@ async function boot(): Promise<void> {
       // The timeline centres itself in the same free part (ui/style.css).
       document.documentElement.style.setProperty('--view-right', `${insets.right}px`);
     } });
+    watchToolbarBottom(toolbarEl); // the panels on the left open under it
     installHideKey([toolbarEl, panelRoot, document.getElementById('timeline')!], canvas);
     installHeightEditorButton(document.getElementById('height-editor-button') as HTMLButtonElement, s);
     installLearnMenu(document.getElementById('learn-toggle') as HTMLButtonElement, document.getElementById('learn-menu')!);

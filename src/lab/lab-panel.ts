@@ -85,15 +85,6 @@ export class NoiseLabPanel {
   ) {
     this.root = this.build();
     host.container.append(this.root);
-    // Sit under the toolbar, however many lines it wraps to.
-    const toolbar = document.getElementById('toolbar');
-    if (toolbar) {
-      const place = (): void => void (this.root.style.top = `${Math.round(toolbar.getBoundingClientRect().bottom + 8)}px`);
-      const watch = new ResizeObserver(place);
-      watch.observe(toolbar);
-      this.disposers.push(() => watch.disconnect());
-      place();
-    }
     this.modelTool = new ModelLineTool({
       canvas: host.app.canvas,
       line: host.line,

@@ -82,3 +82,20 @@ export function watchPanelInsets(options: PanelInsetsOptions): { update(): void;
     },
   };
 }
+
+/**
+ * Keeps the CSS variable --toolbar-bottom (px from the window's top) at the toolbar's bottom edge,
+ * however many rows it wraps to: the panels on the left (noise lab, tours, compare chooser) sit
+ * under it (ui/style.css).
+ */
+export function watchToolbarBottom(toolbar: HTMLElement): () => void {
+  const update = (): void => document.documentElement.style.setProperty('--toolbar-bottom', `${Math.round(toolbar.getBoundingClientRect().bottom)}px`);
+  const ro = typeof ResizeObserver === 'undefined' ? null : new ResizeObserver(update);
+  ro?.observe(toolbar);
+  window.addEventListener('resize', update);
+  update();
+  return () => {
+    ro?.disconnect();
+    window.removeEventListener('resize', update);
+  };
+}

@@ -86,3 +86,14 @@ test('the Tours button lists the tours; axe finds no serious violation in the to
   await expect(button).toHaveAttribute('aria-pressed', 'false');
   await expect(button).toBeFocused();
 });
+
+test('the tour and lab panels open under the toolbar, however many rows it wraps to', async ({ page }) => {
+  await page.setViewportSize({ width: 800, height: 600 });
+  await boot(page, 'tour=1&step=1&lab=1');
+  const toolbar = (await page.locator('#toolbar').boundingBox())!;
+  expect(toolbar.height).toBeGreaterThan(60); // more than one row at this width
+  for (const id of ['#tour-panel', '#lab-panel']) {
+    await expect(page.locator(id)).toBeVisible();
+    expect((await page.locator(id).boundingBox())!.y, id).toBeGreaterThanOrEqual(toolbar.y + toolbar.height);
+  }
+});
