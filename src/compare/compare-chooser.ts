@@ -14,6 +14,7 @@ import type { Session } from '../session';
 import { appendGroupedOptions } from '../ui/grouped-select';
 import type { Comparisons } from './comparisons';
 import './compare.css';
+import { el } from '../ui/dom';
 
 export interface CompareChooserHost {
   /** the toolbar button that opens it (aria-expanded follows) */
@@ -47,12 +48,6 @@ export function flippedSpec(id: ParamId, params: Readonly<Params>): string | nul
   }
   return null;
 }
-
-const el = <K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLElementTagNameMap[K]> = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] => {
-  const e = Object.assign(document.createElement(tag), props);
-  e.append(...children);
-  return e;
-};
 
 class CompareChooser {
   readonly root: HTMLElement;

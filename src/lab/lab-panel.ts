@@ -20,6 +20,7 @@ import { coveredLeft } from '../ui/view-insets';
 import { fbm, seedLattice, type Vec3Tuple } from '../math/noise';
 import { LAB_COLORS, drawPlot, drawTile, prepareCanvas, type Series } from './plot';
 import { THESIS_FIG3_CAPTION, THESIS_FIG3_CODE, variantSource } from './fig3-source';
+import { el } from '../ui/dom';
 
 const MAP_SIZE = 128; // line picker, CSS px (= canvas px)
 const MAP_TEXELS = 64; // its fBm tile, texels (scaled up: the fBm is smooth, and 64² keeps a slider drag fluid)
@@ -43,16 +44,6 @@ const FADES: readonly { value: FadeKind; label: string }[] = [
   { value: 'smoothstep', label: 'Smoothstep  3t² − 2t³ (Perlin 1985)' },
   { value: 'quintic', label: 'Quintic  6t⁵ − 15t⁴ + 10t³ (Perlin 2002, what cnoise uses)' },
 ];
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLElementTagNameMap[K]> & Record<string, unknown> = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(props)) {
-    if (k.startsWith('aria-') || k === 'role' || k === 'tabindex' || k.startsWith('data-')) e.setAttribute(k, String(v));
-    else (e as unknown as Record<string, unknown>)[k] = v;
-  }
-  e.append(...children);
-  return e;
-}
 
 const fmt = (v: number, digits = 3): string => String(Number(v.toFixed(digits)));
 /** A difference near 0 in scientific notation (2.3e-7), else like fmt. */

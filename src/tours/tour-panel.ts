@@ -8,15 +8,9 @@ import type { TourHost } from './tour-launcher';
 import { TOURS, tourByChapter, type TourStep } from './tours';
 import { tourQuery, type TourLink } from './tour-link';
 import { PARAMS } from '../params/schema';
+import { el } from '../ui/dom';
 
 const LABELS = new Map<string, string>(PARAMS.map((p) => [p.id, `${p.label} (${p.group})`]));
-
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, attrs: Record<string, string> = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  e.append(...children);
-  return e;
-}
 
 /** The thesis' *emphasis* as <em> (the full text marks it with asterisks). */
 function withEmphasis(text: string): (Node | string)[] {

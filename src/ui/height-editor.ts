@@ -15,6 +15,7 @@ import type { Session } from '../session';
 import type { HeightError } from '../params/height-source';
 import { FBM_AS_TEXT, HEIGHT_SNIPPETS } from './height-snippets';
 import './height-editor.css';
+import { el } from './dom';
 
 export interface HeightEditor {
   open(): void;
@@ -30,12 +31,6 @@ function diagnosticsFor(view: EditorView, errors: readonly HeightError[]): Diagn
     return { from: line.from, to: Math.max(line.from, line.to), severity: 'error', message: e.message };
   });
 }
-
-const el = <K extends keyof HTMLElementTagNameMap>(tag: K, props: Partial<HTMLElementTagNameMap[K]> = {}, ...children: (Node | string)[]): HTMLElementTagNameMap[K] => {
-  const node = Object.assign(document.createElement(tag), props);
-  node.append(...children);
-  return node;
-};
 
 export function createHeightEditor(session: Session, button: HTMLButtonElement): HeightEditor {
   const status = el('p', { className: 'height-editor-status' });
